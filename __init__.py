@@ -1,0 +1,1 @@
+"""rollerworm: end-face roller enveloping worm drives."""

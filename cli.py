@@ -1,0 +1,87 @@
+"""Command line: ``rollerworm info|build|analyze|sweep ...``.
+
+Every command takes a design file, ``--set key=value`` overrides and ``--quiet``. A user
+mistake (bad key, bad value, invalid design, unreadable file) prints one line on stderr and
+exits 2; there is never a traceback for it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+
+from .geometry.errors import DesignError
+
+# command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
+_COMMANDS = {
+    "info": ("rollerworm.cli", "resolved dimensions, rollers in mesh, undercut margin"),
+    "build": ("rollerworm.export.build_command", "worm and wheel solids, STEP/STL/GLB, report"),
+    "analyze": ("rollerworm.export.analysis_command",
+                "contact lines, curvature, lubrication angle, velocities along the mesh"),
+    "sweep": ("rollerworm.export.sweep_command", "parameter study of the meshing quantities"),
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises instead of exiting, so errors share the one-line format."""
+
+    def error(self, message):  # noqa: D102
+        raise DesignError(f"{self.prog}: {message}")
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``rollerworm info``."""
+    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+
+def run(args: argparse.Namespace, params) -> int:
+    """``rollerworm info``: print every resolved dimension of the design."""
+    from .geometry.design import describe, resolve
+
+    summary = describe(resolve(params))
+    if args.json:
+        print(json.dumps(summary, indent=2))
+        return 0
+    for key, value in summary.items():
+        if isinstance(value, float):
+            value = f"{value:.4f}"
+        elif isinstance(value, list) and value and isinstance(value[0], float):
+            value = "[" + ", ".join(f"{v:.4f}" for v in value) + "]"
+        print(f"{key:28s} {value}")
+    return 0
+
+
+def _parser() -> argparse.ArgumentParser:
+    root = _Parser(prog="rollerworm", description=__doc__.splitlines()[0])
+    sub = root.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for name, (module, help_text) in _COMMANDS.items():
+        p = sub.add_parser(name, help=help_text, description=help_text)
+        p.add_argument("config", help="design file (TOML), e.g. samples/paper-a75-z20.toml")
+        p.add_argument("--set", dest="overrides", action="append", default=[],
+                       metavar="KEY=VALUE", help="override a design key (repeatable)")
+        p.add_argument("--quiet", action="store_true", help="no progress output")
+        importlib.import_module(module).add_arguments(p)
+        p.set_defaults(_module=module)
+    return root
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``rollerworm`` console script; returns the exit code."""
+    from .geometry.params import load_params
+
+    try:
+        args = _parser().parse_args(argv)
+        params = load_params(args.config, args.overrides)
+        return importlib.import_module(args._module).run(args, params)
+    except DesignError as exc:
+        print(f"rollerworm: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("rollerworm: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,237 @@
+"""Validity limits of the worm flank: undercut (first-kind limit line), thread land, length.
+
+* First-kind limit line: ``r_u x r_phi1 = 0`` on the flank. Its orientation-signed, normalised
+  form ``s = (r_u x r_phi1) . n / (|r_u| |r_phi1|)`` keeps one sign on the regular part and
+  changes sign across the line; the flank is folded (undercut) where the sign has flipped.
+* Thread land: on the tip cylinder, the axial distance between a groove pass and the next
+  one (next start, or the next turn for Z1 = 1) at the same angular position.
+* Length rule: the worm may extend axially up to the first point where either limit is
+  violated in the working zone, and no further than the rollers reach.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .design import Design
+from .envelope import FLANKS
+from .errors import DesignError
+from .mesh import active_mask, reach_angle, working_zone
+
+_LENGTH_MARGIN = 0.5  # mm kept between a violation and the worm end face
+
+
+def signed_regularity(design: Design, u, phi1, flank: str):
+    """Normalised regularity ``s`` in [-1, 1], positive on the regular side of the limit line."""
+    env = design.envelope
+    r_u, r_p = env.flank_derivatives(u, phi1, flank)
+    n = env.flank_normals(u, phi1, flank)
+    s = np.einsum("...i,...i", np.cross(r_u, r_p), n)
+    s = s / (np.linalg.norm(r_u, axis=-1) * np.linalg.norm(r_p, axis=-1))
+    # Orientation reference: a point high on the roller in the middle of the mesh is regular.
+    ref = np.einsum("...i,...i", np.cross(*env.flank_derivatives(design.u_max, 0.0, flank)),
+                    env.flank_normals(design.u_max, 0.0, flank))
+    return s * np.sign(ref)
+
+
+def limit_line(design: Design, phi2, flank: str, n_u: int = 2001):
+    """First-kind limit line: the highest ``u`` (mm) at which the flank is singular, per ``phi2``.
+
+    Args:
+        design: The drive.
+        phi2: Wheel angles (rad), shape (m,).
+        flank: ``"A"`` or ``"B"``.
+        n_u: Samples on ``0 < u <= u_max`` used to bracket the sign change, refined linearly.
+
+    Returns:
+        Array (m,) of ``u`` values; NaN where the flank is regular for all ``0 < u <= u_max``.
+    """
+    phi2 = np.atleast_1d(np.asarray(phi2, dtype=float))
+    u = np.linspace(1e-3, design.u_max, n_u)
+    s = signed_regularity(design, u[None, :], phi2[:, None] / design.i21, flank)
+    out = np.full(phi2.shape, np.nan)
+    for i, row in enumerate(s):
+        bad = np.nonzero(row <= 0)[0]
+        if bad.size == 0:
+            continue
+        k = bad.max()
+        if k + 1 < u.size:  # linear refinement between the last singular and first regular sample
+            out[i] = u[k] + (u[k + 1] - u[k]) * (-row[k]) / (row[k + 1] - row[k])
+        else:
+            out[i] = u[k]
+    return out
+
+
+def _undercut_points(design: Design, zone) -> list[tuple[float, float, float, str, float]]:
+    """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s)."""
+    bad = []
+    for flank in FLANKS:
+        reach = np.hypot(zone.points[flank][..., 0], zone.points[flank][..., 1]) <= design.tip_radius
+        s = signed_regularity(design, zone.u[None, :], zone.phi2[:, None] / design.i21, flank)
+        idx = np.argwhere(reach & (s <= 0))
+        for i, j in idx:
+            bad.append((float(zone.points[flank][i, j, 2]), float(zone.phi2[i]),
+                        float(zone.u[j]), flank, float(s[i, j])))
+    return bad
+
+
+def undercut_margin(design: Design, zone=None) -> float:
+    """Smallest distance along ``u`` (mm) from the active working zone down to the limit line.
+
+    Positive: the whole working zone is regular. Where the flank has no limit line at a wheel
+    angle, the distance to ``u = 0`` is used.
+    """
+    zone = zone or working_zone(design, n_phi2=241)
+    margin = math.inf
+    for flank in FLANKS:
+        rows = zone.active[flank].any(1)
+        if not rows.any():
+            continue
+        lim = limit_line(design, zone.phi2[rows], flank, n_u=801)
+        lowest = np.array([zone.u[m].min() for m in zone.active[flank][rows]])
+        margin = min(margin, float(np.min(lowest - np.nan_to_num(lim, nan=0.0))))
+    return margin
+
+
+def tip_curves(design: Design, n_phi2: int = 1441, n_u: int = 801):
+    """Intersection of each flank with the tip cylinder, for the generating roller's sweep.
+
+    Returns:
+        Flank -> (psi, z): unwrapped angle about the worm axis (rad) and axial position (mm),
+        NaN where the roller's flank does not reach the tip radius.
+    """
+    env = design.envelope
+    reach = reach_angle(design)
+    phi2 = np.linspace(-reach, reach, n_phi2)
+    u = np.linspace(1e-3, design.u_max, n_u)
+    out = {}
+    for flank in FLANKS:
+        pts = env.flank_points(u[None, :], phi2[:, None] / env.i21, flank)
+        rho = np.hypot(pts[..., 0], pts[..., 1])
+        psi = np.full(phi2.shape, np.nan)
+        z = np.full(phi2.shape, np.nan)
+        for i in range(phi2.size):
+            above = np.nonzero(rho[i] >= design.tip_radius)[0]
+            if above.size == 0 or above[0] == 0:
+                continue
+            k = above[0]
+            t = (design.tip_radius - rho[i, k - 1]) / (rho[i, k] - rho[i, k - 1])
+            if u[k - 1] + t * (u[k] - u[k - 1]) < design.u_min:
+                continue
+            p = pts[i, k - 1] + t * (pts[i, k] - pts[i, k - 1])
+            # unwrapped angle: phi1 + angle in the fixed frame (y_n = u > 0 keeps it continuous)
+            xn = p[0] * math.cos(phi2[i] / env.i21) + p[1] * math.sin(phi2[i] / env.i21)
+            yn = -p[0] * math.sin(phi2[i] / env.i21) + p[1] * math.cos(phi2[i] / env.i21)
+            psi[i] = phi2[i] / env.i21 + math.atan2(yn, xn)
+            z[i] = p[2]
+        out[flank] = (psi, z)
+    return out
+
+
+def tip_land_profile(design: Design):
+    """Axial thread land at the tip between neighbouring groove passes.
+
+    Returns:
+        (z_mid, land): position of the land's middle along the worm axis and its width, mm.
+        Negative land means neighbouring grooves overlap (no thread left).
+    """
+    curves = tip_curves(design)
+    spans = []
+    for flank in FLANKS:
+        psi, z = curves[flank]
+        ok = ~np.isnan(psi)
+        spans.append((psi[ok], z[ok]))
+    lo_psi = max(s[0].min() for s in spans if s[0].size) if all(s[0].size for s in spans) else 0
+    hi_psi = min(s[0].max() for s in spans) if all(s[0].size for s in spans) else 0
+    period = 2 * math.pi / design.z1
+    if hi_psi - lo_psi <= period:
+        return np.array([]), np.array([])
+    grid = np.linspace(lo_psi, hi_psi - period, 2000)
+
+    def groove(at):
+        za = np.interp(at, *spans[0])
+        zb = np.interp(at, *spans[1])
+        return np.minimum(za, zb), np.maximum(za, zb)
+
+    lo1, hi1 = groove(grid)
+    lo2, hi2 = groove(grid + period)
+    land = np.maximum(lo2 - hi1, lo1 - hi2)
+    z_mid = np.where(lo2 - hi1 >= lo1 - hi2, (lo2 + hi1) / 2, (lo1 + hi2) / 2)
+    if design.layout == "split":
+        land = land - design.params.flank_relief
+    return z_mid, land
+
+
+def min_tip_land(design: Design) -> float:
+    """Smallest thread land at the tip inside the worm length, mm (inf if no full turn fits)."""
+    z_mid, land = tip_land_profile(design)
+    inside = np.abs(z_mid) <= design.worm_length / 2
+    return float(land[inside].min()) if inside.any() else math.inf
+
+
+def _violations(design: Design):
+    """(|z|, reason, parameter) of every limit violation along the worm, ignoring its length."""
+    zone = working_zone(design, n_phi2=481, n_u=81)
+    found = []
+    for z, phi2, u, flank, _ in _undercut_points(design, zone):
+        found.append((abs(z), f"flank {flank} is undercut at z1 = {z:.2f} mm "
+                              f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies below the "
+                              f"first-kind limit line)", "undercut"))
+    z_mid, land = tip_land_profile(design)
+    for z, w in zip(z_mid[land < design.min_thread_land], land[land < design.min_thread_land]):
+        found.append((abs(float(z)), f"the thread at the tip is {w:.2f} mm wide at z1 = {z:.2f} mm, "
+                                     f"below min_thread_land {design.min_thread_land:.2f} mm "
+                                     "(pointed thread)", "land"))
+    found.sort()
+    return found, zone
+
+
+def _culprit(design: Design, kind: str) -> str:
+    p = design.params
+    if kind == "land":
+        return "roller_radius"
+    for key in ("roller_u_min", "worm_root_radius", "worm_reference_radius"):
+        if key in p.explicit_keys:
+            return key
+    return "throat_coefficient"
+
+
+def longest_valid_length(design: Design) -> float:
+    """Worm length rule: longest symmetric worm with a regular zone and a thread land, mm.
+
+    Raises:
+        DesignError: Even a worm one axial pitch long would be undercut or pointed.
+    """
+    found, zone = _violations(design)
+    z_reach = max(float(np.abs(zone.points[f][..., 2][
+        np.hypot(zone.points[f][..., 0], zone.points[f][..., 1]) <= design.tip_radius]).max())
+        for f in FLANKS)
+    half = z_reach
+    if found:
+        half = min(half, found[0][0] - _LENGTH_MARGIN)
+    if 2 * half < design.axial_pitch:
+        _, reason, kind = found[0]
+        name = _culprit(design, kind)
+        value = getattr(design.params, name)
+        raise DesignError(f"{name} {value:g} gives no usable worm: {reason}", name)
+    return 2 * half
+
+
+def check_working_zone(design: Design) -> None:
+    """Refuse a worm whose length reaches an undercut or pointed-thread zone.
+
+    Raises:
+        DesignError: Naming ``worm_length`` (or the geometric culprit) with the reason.
+    """
+    found, _ = _violations(design)
+    inside = [f for f in found if f[0] <= design.worm_length / 2]
+    if inside:
+        _, reason, kind = inside[0]
+        if "worm_length" in design.params.explicit_keys:
+            longest = 2 * (inside[0][0] - _LENGTH_MARGIN)
+            raise DesignError(f"worm_length {design.worm_length:g} mm is too long: {reason}; "
+                              f"the longest valid worm is {longest:.1f} mm", "worm_length")
+        name = _culprit(design, kind)
+        raise DesignError(f"{name} {getattr(design.params, name):g}: {reason}", name)

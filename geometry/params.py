@@ -1,0 +1,220 @@
+"""Drive parameters: one frozen dataclass, read from TOML with ``key=value`` overrides.
+
+Every field carries its unit, its allowed range and a one-line meaning in its metadata;
+:func:`load_params` and :func:`params_from_mapping` check type and range field by field and
+raise :class:`~rollerworm.geometry.errors.DesignError` naming the key. Fields whose default is
+``None`` are derived by a documented design rule in :mod:`rollerworm.geometry.design`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from .errors import DesignError
+
+_INF = math.inf
+
+
+def _p(default, kind, lo=None, hi=None, *, lo_open=False, unit="", doc="", choices=None):
+    """Field with validation metadata (kind: float, int or str)."""
+    return field(default=default, metadata=dict(kind=kind, lo=lo, hi=hi, lo_open=lo_open,
+                                                unit=unit, doc=doc, choices=choices))
+
+
+@dataclass(frozen=True)
+class DriveParams:
+    """User parameters of an end-face roller enveloping worm drive (lengths in mm).
+
+    Fields left at ``None`` are derived by the design rules of
+    :func:`rollerworm.geometry.design.resolve`.
+    """
+
+    centre_distance: float = _p(None, float, 5.0, 5000.0, unit="mm",
+                                doc="centre distance a between worm and wheel axes")
+    worm_starts: int = _p(1, int, 1, 12, doc="number of worm threads Z1")
+    roller_count: int = _p(None, int, 3, 500, doc="number of rollers on the wheel Z2")
+    roller_radius: float = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                              doc="roller radius R")
+    throat_coefficient: float = _p(0.16, float, 0.0, 1.0, lo_open=True,
+                                   doc="k1: worm reference radius r1 = k1 * a")
+    worm_reference_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                             doc="r1, overrides k1 * a")
+    worm_tip_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                       doc="worm tip (outside) radius, rule r1 + R/2")
+    worm_root_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                        doc="worm root radius, rule r1 - R/2")
+    root_clearance: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
+                                      doc="roller free end to worm root, rule 0.15 R")
+    tip_clearance: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
+                                     doc="wheel face to worm tip, rule 0.15 R")
+    roller_u_min: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                    doc="roller free end along u, rule root radius + root_clearance")
+    roller_u_max: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                    doc="wheel face along u, rule tip radius + tip_clearance")
+    worm_length: float | None = _p(None, float, 0.0, 10000.0, lo_open=True, unit="mm",
+                                   doc="worm length, centred on z1 = 0; rule: longest valid worm")
+    hand: str = _p("right", str, choices=("right", "left"), doc="thread hand")
+    layout: str = _p("single", str, choices=("single", "split"),
+                     doc="single: both flanks enveloped; split: two sections, one flank each")
+    split_gap: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                 doc="axial gap between the two sections of a split worm, rule R")
+    flank_relief: float = _p(0.1, float, 0.0, 10.0, lo_open=True, unit="mm",
+                             doc="relief of the passive flank of a split worm section")
+    min_thread_land: float | None = _p(None, float, 0.0, 1000.0, unit="mm",
+                                       doc="smallest axial thread land at the tip, rule 0.1 R")
+    min_roller_gap: float | None = _p(None, float, 0.0, 1000.0, unit="mm",
+                                      doc="smallest gap between neighbouring rollers, rule 0.2 R")
+    worm_bore_diameter: float = _p(0.0, float, 0.0, 5000.0, unit="mm",
+                                   doc="worm bore diameter, 0 for a solid worm")
+    worm_chamfer: float = _p(0.5, float, 0.0, 100.0, unit="mm", doc="chamfer of the worm ends")
+    wheel_thickness: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                       doc="wheel disk thickness, rule 1.5 R")
+    wheel_bore_diameter: float | None = _p(None, float, 0.0, 10000.0, unit="mm",
+                                           doc="wheel bore diameter, rule 0.3 a")
+    pin_diameter: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                    doc="roller pin diameter, rule R")
+
+    @classmethod
+    def keys(cls) -> tuple[str, ...]:
+        """All configuration keys, in declaration order."""
+        return tuple(f.name for f in dataclasses.fields(cls))
+
+    def replace(self, **changes: Any) -> "DriveParams":
+        """Return a copy with ``changes`` applied and validated."""
+        merged = {k: getattr(self, k) for k in self.keys()}
+        merged.update(changes)
+        return params_from_mapping(merged, explicit=self.explicit_keys | set(changes))
+
+    @property
+    def explicit_keys(self) -> frozenset[str]:
+        """Keys the user set (not left to a default)."""
+        return getattr(self, "_explicit", frozenset())
+
+
+_FIELDS = {f.name: f for f in dataclasses.fields(DriveParams)}
+_REQUIRED = ("centre_distance", "roller_count", "roller_radius")
+
+
+def _check_value(name: str, value: Any) -> Any:
+    meta = _FIELDS[name].metadata
+    kind = meta["kind"]
+    if value is None:
+        if _FIELDS[name].default is None and name not in _REQUIRED:
+            return None
+        raise DesignError(f"{name} must be set", name)
+    if kind is str:
+        if not isinstance(value, str) or value not in meta["choices"]:
+            raise DesignError(f"{name} {value!r} is not one of {', '.join(meta['choices'])}", name)
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise DesignError(f"{name} must be a number, got {type(value).__name__} {value!r}", name)
+    if kind is int:
+        if isinstance(value, float):
+            raise DesignError(f"{name} must be an integer, got {value!r}", name)
+    elif not math.isfinite(value):
+        raise DesignError(f"{name} must be finite, got {value!r}", name)
+    else:
+        value = float(value)
+    lo, hi, unit = meta["lo"], meta["hi"], meta["unit"]
+    lo_bad = value <= lo if meta["lo_open"] else value < lo
+    if lo_bad or value > hi:
+        left = "(" if meta["lo_open"] else "["
+        raise DesignError(f"{name} {value:g}{' ' + unit if unit else ''} is out of range "
+                          f"{left}{lo:g}, {hi:g}]", name)
+    return value
+
+
+def params_from_mapping(values: Mapping[str, Any], explicit: set[str] | None = None) -> DriveParams:
+    """Validate a flat mapping of configuration keys into :class:`DriveParams`.
+
+    Args:
+        values: Key to value; unknown keys are errors, missing keys take defaults.
+        explicit: Keys to record as set by the user (default: the keys of ``values``).
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        DesignError: Unknown key, missing required key, wrong type, NaN/inf or out of range.
+    """
+    unknown = sorted(set(values) - set(_FIELDS))
+    if unknown:
+        raise DesignError(f"unknown parameter {unknown[0]!r}; known: {', '.join(_FIELDS)}",
+                          unknown[0])
+    for name in _REQUIRED:
+        if values.get(name) is None:
+            raise DesignError(f"{name} must be set ({_FIELDS[name].metadata['doc']})", name)
+    checked = {name: _check_value(name, values.get(name, _FIELDS[name].default))
+               for name in _FIELDS}
+    params = DriveParams(**checked)
+    object.__setattr__(params, "_explicit",
+                       frozenset(values if explicit is None else explicit))
+    return params
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """Parse one ``key=value`` override; the value is read as TOML, else as a bare string.
+
+    Raises:
+        DesignError: The text has no ``=`` or an empty key.
+    """
+    key, sep, raw = text.partition("=")
+    key, raw = key.strip(), raw.strip()
+    if not sep or not key:
+        raise DesignError(f"--set expects key=value, got {text!r}", None)
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    if isinstance(value, str) and value.lower() in ("nan", "inf", "+inf", "-inf"):
+        value = float(value)
+    return key, value
+
+
+def load_params(path: str | Path | None, overrides: Sequence[str] = ()) -> DriveParams:
+    """Read a TOML design file and apply ``key=value`` overrides.
+
+    Args:
+        path: TOML file with flat keys (see :class:`DriveParams`), or ``None`` to start empty.
+        overrides: ``key=value`` strings, applied in order after the file.
+
+    Returns:
+        The validated parameters.
+
+    Raises:
+        DesignError: Missing or malformed file, or any invalid key or value.
+    """
+    values: dict[str, Any] = {}
+    if path is not None:
+        path = Path(path)
+        try:
+            values = tomllib.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise DesignError(f"config file {str(path)!r} does not exist", None) from None
+        except (OSError, UnicodeDecodeError) as exc:
+            raise DesignError(f"config file {str(path)!r} cannot be read: {exc}", None) from None
+        except tomllib.TOMLDecodeError as exc:
+            raise DesignError(f"config file {str(path)!r} is not valid TOML: {exc}", None) from None
+        nested = [k for k, v in values.items() if isinstance(v, dict)]
+        if nested:
+            raise DesignError(f"config tables are not supported ([{nested[0]}]); "
+                              "use flat keys", nested[0])
+    for text in overrides:
+        key, value = parse_override(text)
+        values[key] = value
+    return params_from_mapping(values)
+
+
+def describe_parameters() -> list[dict[str, Any]]:
+    """Table of every key with unit, range and meaning (for docs and ``--help``)."""
+    rows = []
+    for name, f in _FIELDS.items():
+        m = f.metadata
+        rows.append(dict(key=name, unit=m["unit"], default=f.default, doc=m["doc"],
+                         range=m["choices"] or (m["lo"], m["hi"])))
+    return rows
