@@ -139,9 +139,14 @@ def resolve(params: DriveParams) -> Design:
         pin_diameter=_rule(p, "pin_diameter", R),
     )
     _check_proportions(design)
+    longest = limits.longest_valid_length(design)
     if p.worm_length is None:
-        design = design.with_length(limits.longest_valid_length(design))
+        return design.with_length(longest)
     limits.check_working_zone(design)
+    if design.worm_length > longest + 1e-6:
+        return _replace(design, warnings=design.warnings + (
+            f"worm_length {design.worm_length:g} mm is longer than the rollers reach "
+            f"({longest:.1f} mm): the ends carry plain blank",))
     return design
 
 

@@ -1,0 +1,21 @@
+"""Shared fixtures: the bundled sample design."""
+
+from pathlib import Path
+
+import pytest
+
+from rollerworm.geometry.design import resolve
+from rollerworm.geometry.params import load_params
+
+SAMPLES = Path(__file__).resolve().parent.parent / "samples"
+SAMPLE = SAMPLES / "paper-a75-z20.toml"
+
+
+@pytest.fixture(scope="session")
+def sample_params():
+    return load_params(SAMPLE)
+
+
+@pytest.fixture(scope="session")
+def sample_design(sample_params):
+    return resolve(sample_params)

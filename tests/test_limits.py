@@ -1,0 +1,182 @@
+"""Undercut (first-kind limit line), regularity of the sample, thread land, mesh count."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rollerworm.geometry import limits, mesh
+from rollerworm.geometry.design import resolve
+from rollerworm.geometry.params import load_params
+
+from conftest import SAMPLE
+
+
+def _numeric_normal_sign(env, u, phi2, flank, h=1e-5):
+    """Sign of (r_u x r_phi1) . n with r_u, r_phi1 by central differences (second method)."""
+    p1 = phi2 / env.i21
+    r_u = (env.flank_points(u + h, p1, flank) - env.flank_points(u - h, p1, flank)) / (2 * h)
+    r_p = (env.flank_points(u, p1 + h, flank) - env.flank_points(u, p1 - h, flank)) / (2 * h)
+    return np.sign(np.einsum("...i,...i", np.cross(r_u, r_p), env.flank_normals(u, p1, flank)))
+
+
+@pytest.mark.parametrize("flank, phi2_deg", [("A", 0), ("A", 20), ("A", 40), ("B", 0), ("B", 10)])
+def test_limit_line_is_where_finite_difference_normal_flips(sample_design, flank, phi2_deg):
+    env = sample_design.envelope
+    lim = limits.limit_line(sample_design, [math.radians(phi2_deg)], flank)[0]
+    below = _numeric_normal_sign(env, lim - 0.02, math.radians(phi2_deg), flank)
+    above = _numeric_normal_sign(env, lim + 0.02, math.radians(phi2_deg), flank)
+    assert below == -above
+
+
+@pytest.mark.parametrize("phi2_deg, notes_u", [(0, 4.0), (20, 7.5), (40, 10.8)])
+def test_flank_a_undercut_zone_matches_model_notes(sample_design, phi2_deg, notes_u):
+    """model-notes 3: flank A singular below about 4 / 7.5 / 10.8 mm at phi2 = 0 / 20 / 40 deg.
+
+    The exact first-kind line lies within 20 % below those rounded figures (3.55, 6.13, 9.22 mm):
+    singular at 0.8 x the figure, regular from 1.2 x the figure up, on a grid of u.
+    """
+    phi1 = math.radians(phi2_deg) / sample_design.i21
+    s_low = limits.signed_regularity(sample_design, np.linspace(0.5, 0.8 * notes_u, 20), phi1, "A")
+    s_high = limits.signed_regularity(sample_design, np.linspace(1.2 * notes_u, 20, 40), phi1, "A")
+    assert s_low.min() < 0 and s_low[-1] < 0
+    assert s_high.min() > 0
+    lim = limits.limit_line(sample_design, [math.radians(phi2_deg)], "A")[0]
+    assert 0.8 * notes_u < lim < notes_u
+
+
+def test_flank_a_limit_line_rises_with_wheel_angle(sample_design):
+    lim = limits.limit_line(sample_design, np.radians([0, 10, 20, 30, 40]), "A")
+    assert np.all(np.diff(lim) > 0)
+
+
+def test_flank_b_is_singular_only_below_4_mm_around_minus10_to_20_deg(sample_design):
+    phi2 = np.radians(np.arange(-40, 41, 2))
+    lim = limits.limit_line(sample_design, phi2, "B")
+    inside = (phi2 >= math.radians(-10)) & (phi2 <= math.radians(20))
+    assert np.all(lim[inside] > 1.0)          # singular somewhere at small u there
+    assert np.nanmax(lim) < 4.0               # never above 4 mm
+    assert np.all(np.isnan(lim[phi2 <= math.radians(-20)]))  # regular everywhere further out
+
+
+def test_sample_is_regular_over_its_whole_working_zone(sample_design):
+    zone = mesh.working_zone(sample_design, n_phi2=361, n_u=61)
+    for flank in "AB":
+        act = zone.active[flank]
+        assert act.sum() > 1000
+        s = limits.signed_regularity(sample_design, zone.u[None, :],
+                                     zone.phi2[:, None] / sample_design.i21, flank)
+        # |r_u x r_phi| / (|r_u| |r_phi|) bounded away from 0 (the singular line has 0)
+        assert s[act].min() > 0.2
+    assert limits.undercut_margin(sample_design) > 1.0
+
+
+def _roller_frame(env, pts, phi1, phi2):
+    """Inverse of Envelope.to_worm for the right-hand model."""
+    c1, s1, c2, s2 = np.cos(phi1), np.sin(phi1), np.cos(phi2), np.sin(phi2)
+    xn = pts[..., 0] * c1 + pts[..., 1] * s1
+    yn = -pts[..., 0] * s1 + pts[..., 1] * c1
+    x = env.a - xn
+    return np.stack([x * c2 + pts[..., 2] * s2 - env.a, -x * s2 + pts[..., 2] * c2, yn], -1)
+
+
+def test_no_working_flank_point_is_cut_away_by_the_roller_elsewhere(sample_design):
+    """Second method for 'no undercut': sweep the physical roller body over the whole mesh and
+    check that no active flank point ever lies inside it (beyond 1e-6 mm)."""
+    d, env = sample_design, sample_design.envelope
+    zone = mesh.working_zone(d, n_phi2=61, n_u=15)
+    sweep = np.linspace(-mesh.reach_angle(d), mesh.reach_angle(d), 4001)
+    for flank in "AB":
+        pts = zone.points[flank][zone.active[flank]]
+        q = _roller_frame(env, pts[None], sweep[:, None] / env.i21, sweep[:, None])
+        on_roller = (q[..., 2] >= d.u_min) & (q[..., 2] <= d.u_max)
+        depth = np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]), -np.inf)
+        assert depth.max() < 1e-6
+
+
+def test_thread_land_of_sample_matches_pitch_minus_groove_width_at_centre(sample_design):
+    """At the worm centre the land is roughly pitch 2 pi a / Z2 minus the groove width at the tip."""
+    z_mid, land = limits.tip_land_profile(sample_design)
+    centre = land[np.argmin(np.abs(z_mid))]
+    assert 0 < centre < sample_design.axial_pitch - 2 * sample_design.R + 1.0
+    assert limits.min_tip_land(sample_design) >= sample_design.min_thread_land
+
+
+def test_pointed_thread_near_the_ends_sets_the_worm_length():
+    """a = 75, R = 7, Z2 = 30: the land shrinks towards the worm ends (model-notes 4/5); the
+    length rule stops the worm where it reaches min_thread_land, an explicit longer worm is
+    refused naming worm_length."""
+    from rollerworm.geometry.errors import DesignError
+    keys = ["roller_count=30", "min_roller_gap=0", "min_thread_land=0.5"]
+    d = resolve(load_params(SAMPLE, keys))
+    z_mid, land = limits.tip_land_profile(d)
+    centre = land[np.argmin(np.abs(z_mid))]
+    assert centre > 1.0
+    assert limits.min_tip_land(d) == pytest.approx(0.5, abs=0.1)
+    assert d.worm_length < 2.5 * d.axial_pitch
+    with pytest.raises(DesignError) as err:
+        resolve(load_params(SAMPLE, keys + ["worm_length=60"]))
+    assert err.value.parameter == "worm_length" and "pointed thread" in str(err.value)
+
+
+def test_no_land_anywhere_is_refused_naming_roller_radius():
+    from rollerworm.geometry.errors import DesignError
+    with pytest.raises(DesignError) as err:
+        resolve(load_params(SAMPLE, ["roller_count=32", "min_roller_gap=0"]))
+    assert err.value.parameter == "roller_radius" and "thread" in str(err.value)
+
+
+def _count_by_root_finding(d, phi1):
+    """Second method for rollers in mesh: find contact angles on each roller by bisection of
+    the meshing function (no closed form), then test the points against the blank."""
+    env = d.envelope
+    u = np.linspace(d.u_min, d.u_max, 200)
+    n = 0
+    for j in range(d.z2):
+        phi2 = env.wheel_angle(phi1, j, d.z2)
+        touching = False
+        for lo0, hi0 in ((-np.pi / 2 + 1e-9, np.pi / 2), (np.pi / 2, 3 * np.pi / 2 - 1e-9)):
+            th_lo, th_hi = np.full_like(u, lo0), np.full_like(u, hi0)
+            f_lo = env.meshing_function(u, th_lo, phi2)
+            for _ in range(60):
+                mid = (th_lo + th_hi) / 2
+                f_mid = env.meshing_function(u, mid, phi2)
+                left = np.sign(f_mid) == np.sign(f_lo)
+                th_lo, f_lo = np.where(left, mid, th_lo), np.where(left, f_mid, f_lo)
+                th_hi = np.where(left, th_hi, mid)
+            p = env.to_worm(env.roller_point(th_lo, u), phi1, phi2)
+            rho = np.hypot(p[:, 0], p[:, 1])
+            inside = (rho <= d.tip_radius) & (np.abs(p[:, 2]) <= d.worm_length / 2)
+            touching |= bool(np.any(inside[1:] & inside[:-1]))
+        n += touching
+    return n
+
+
+def test_rollers_in_mesh_agree_with_root_finding_count(sample_design):
+    phi1 = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    fast = mesh.rollers_in_mesh(sample_design, phi1).any(-1).sum(-1)
+    assert [_count_by_root_finding(sample_design, p) for p in phi1] == list(fast)
+
+
+def test_paper_five_pairs_claim_for_the_sample(sample_design):
+    """The paper claims 5 pairs; with our tip radius (r1 + R/2) and reach-limited worm the
+    sample alternates between 4 and 5 rollers in mesh over a pitch."""
+    count = mesh.rollers_in_mesh_over_pitch(sample_design)
+    assert (count.min, count.max) == (4, 5)
+    # a taller tooth (tip radius r1 + R) reaches further: 5 or 6
+    taller = resolve(load_params(SAMPLE, ["worm_tip_radius=19"]))
+    assert mesh.rollers_in_mesh_over_pitch(taller).max >= 5
+
+
+def test_other_starts_are_the_first_groove_rotated():
+    d = resolve(load_params(SAMPLE, ["worm_starts=2", "roller_count=40", "roller_radius=4"]))
+    env = d.envelope
+    u = np.linspace(d.u_min, d.u_max, 7)
+    phi1 = 0.3
+    for j in (1, 3):
+        p = env.contact_point(u, phi1, env.wheel_angle(phi1, j, d.z2), "A")
+        shift = 2 * np.pi * j / d.z1
+        q = env.flank_points(u, phi1 + shift, "A")
+        c, s = np.cos(-shift), np.sin(-shift)
+        q = np.stack([c * q[:, 0] - s * q[:, 1], s * q[:, 0] + c * q[:, 1], q[:, 2]], -1)
+        assert np.allclose(p, q, atol=1e-9)
