@@ -1,1 +1,36 @@
-"""rollerworm: end-face roller enveloping worm drives."""
+"""rollerworm: design, analysis and CAD solids of the end-face roller enveloping worm drive.
+
+The geometry layer (pure numpy) is imported eagerly; CAD and checks load on first use so
+``import rollerworm`` stays light::
+
+    import rollerworm
+    params = rollerworm.load_params("samples/paper-a75-z20.toml", ["roller_radius=7.5"])
+    design = rollerworm.resolve(params)
+    rollerworm.describe(design)["rollers_in_mesh"]
+"""
+
+from __future__ import annotations
+
+import importlib
+
+from .geometry.design import Design, describe, resolve
+from .geometry.envelope import Envelope
+from .geometry.errors import DesignError
+from .geometry.params import DriveParams, load_params, params_from_mapping
+
+__version__ = "0.1.0"
+
+# public name -> module that defines it (imported on first access)
+_LAZY = {
+    "build": "rollerworm.cad.model",
+    "check": "rollerworm.export.check",
+}
+
+__all__ = ["Design", "DesignError", "DriveParams", "Envelope", "describe", "load_params",
+           "params_from_mapping", "resolve", *_LAZY]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'rollerworm' has no attribute {name!r}")
