@@ -231,6 +231,7 @@ def describe(design: Design) -> dict:
         "rollers_in_mesh_by_flank": count.by_flank,
         "undercut_margin_mm": limits.undercut_margin(design),
         "min_thread_land_mm": limits.min_tip_land(design),
+        "second_kind_limit_in_working_zone": limits.second_kind_in_zone(design),
         "wheel_thickness_mm": design.wheel_thickness,
         "wheel_bore_diameter_mm": design.wheel_bore_diameter,
         "pin_diameter_mm": design.pin_diameter,

@@ -64,6 +64,23 @@ def limit_line(design: Design, phi2, flank: str, n_u: int = 2001):
     return out
 
 
+def second_kind_line(design: Design, phi2):
+    """Second-kind limit line ``Phi = 0, Phi_t = 0``: ``u = a i21 sin(phi2)`` (mm).
+
+    From eq. (24) ``Phi_t`` vanishes on the contact line where ``sin(theta + phi2) = 0``;
+    substituting the closed-form theta of eq. (19) leaves ``u = a i21 sin(phi2)``.
+    """
+    return design.a * design.i21 * np.sin(np.asarray(phi2, dtype=float))
+
+
+def second_kind_in_zone(design: Design) -> bool:
+    """Whether the second-kind limit line crosses the roller working length at any engaged angle."""
+    zone = working_zone(design, n_phi2=241, n_u=21)
+    rows = np.any(np.stack([zone.active[f].any(1) for f in FLANKS]), axis=0)
+    u = second_kind_line(design, zone.phi2[rows])
+    return bool(np.any((u >= design.u_min) & (u <= design.u_max)))
+
+
 def _undercut_points(design: Design, zone) -> list[tuple[float, float, float, str, float]]:
     """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s)."""
     bad = []

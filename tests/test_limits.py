@@ -180,3 +180,18 @@ def test_other_starts_are_the_first_groove_rotated():
         c, s = np.cos(-shift), np.sin(-shift)
         q = np.stack([c * q[:, 0] - s * q[:, 1], s * q[:, 0] + c * q[:, 1], q[:, 2]], -1)
         assert np.allclose(p, q, atol=1e-9)
+
+
+def test_second_kind_line_satisfies_both_conditions(sample_design):
+    """On u = a i21 sin(phi2) the contact satisfies Phi = 0 and Phi_t (eq. 24) = 0."""
+    env = sample_design.envelope
+    phi2 = np.radians(np.linspace(5, 60, 12))
+    u = limits.second_kind_line(sample_design, phi2)
+    found = 0
+    for flank in "AB":
+        th = env.theta(u, phi2, flank)
+        phi_t = u * np.cos(th) * np.sin(phi2) + u * np.sin(th) * np.cos(phi2)
+        found += np.sum(np.abs(phi_t) < 1e-9)
+        assert np.abs(env.meshing_function(u, th, phi2)).max() < 1e-12
+    assert found == 2 * phi2.size  # both flanks: theta_B = theta_A + pi
+    assert limits.second_kind_in_zone(sample_design) is False
