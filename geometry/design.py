@@ -139,10 +139,11 @@ def resolve(params: DriveParams) -> Design:
         pin_diameter=_rule(p, "pin_diameter", R),
     )
     _check_proportions(design)
-    longest = limits.longest_valid_length(design)
+    found = limits.violations(design)
+    longest = limits.longest_valid_length(design, found)
     if p.worm_length is None:
         return design.with_length(longest)
-    limits.check_working_zone(design)
+    limits.check_working_zone(design, found)
     if design.worm_length > longest + 1e-6:
         return _replace(design, warnings=design.warnings + (
             f"worm_length {design.worm_length:g} mm is longer than the rollers reach "

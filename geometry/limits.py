@@ -127,22 +127,21 @@ def tip_curves(design: Design, n_phi2: int = 1441, n_u: int = 801):
     for flank in FLANKS:
         pts = env.flank_points(u[None, :], phi2[:, None] / env.i21, flank)
         rho = np.hypot(pts[..., 0], pts[..., 1])
-        psi = np.full(phi2.shape, np.nan)
-        z = np.full(phi2.shape, np.nan)
-        for i in range(phi2.size):
-            above = np.nonzero(rho[i] >= design.tip_radius)[0]
-            if above.size == 0 or above[0] == 0:
-                continue
-            k = above[0]
-            t = (design.tip_radius - rho[i, k - 1]) / (rho[i, k] - rho[i, k - 1])
-            if u[k - 1] + t * (u[k] - u[k - 1]) < design.u_min:
-                continue
-            p = pts[i, k - 1] + t * (pts[i, k] - pts[i, k - 1])
-            # unwrapped angle: phi1 + angle in the fixed frame (y_n = u > 0 keeps it continuous)
-            xn = p[0] * math.cos(phi2[i] / env.i21) + p[1] * math.sin(phi2[i] / env.i21)
-            yn = -p[0] * math.sin(phi2[i] / env.i21) + p[1] * math.cos(phi2[i] / env.i21)
-            psi[i] = phi2[i] / env.i21 + math.atan2(yn, xn)
-            z[i] = p[2]
+        above = rho >= design.tip_radius
+        k = np.argmax(above, axis=1)  # first sample at or beyond the tip radius
+        rows = np.arange(phi2.size)
+        ok = above[rows, k] & (k > 0)
+        k = np.maximum(k, 1)
+        r0, r1 = rho[rows, k - 1], rho[rows, k]
+        t = (design.tip_radius - r0) / np.where(ok, r1 - r0, 1.0)
+        ok &= u[k - 1] + t * (u[k] - u[k - 1]) >= design.u_min
+        p = pts[rows, k - 1] + t[:, None] * (pts[rows, k] - pts[rows, k - 1])
+        # unwrapped angle: phi1 + angle in the fixed frame (y_n = u > 0 keeps it continuous)
+        phi1 = phi2 / env.i21
+        xn = p[:, 0] * np.cos(phi1) + p[:, 1] * np.sin(phi1)
+        yn = -p[:, 0] * np.sin(phi1) + p[:, 1] * np.cos(phi1)
+        psi = np.where(ok, phi1 + np.arctan2(yn, xn), np.nan)
+        z = np.where(ok, p[:, 2], np.nan)
         out[flank] = (psi, z)
     return out
 
@@ -188,8 +187,13 @@ def min_tip_land(design: Design) -> float:
     return float(land[inside].min()) if inside.any() else math.inf
 
 
-def _violations(design: Design):
-    """(|z|, reason, parameter) of every limit violation along the worm, ignoring its length."""
+def violations(design: Design):
+    """Every limit violation along the worm, ignoring its length, nearest the centre first.
+
+    Returns:
+        (found, zone): ``found`` lists ``(|z1| mm, reason, kind)`` with kind ``"undercut"`` or
+        ``"land"``; ``zone`` is the working zone sampled for it.
+    """
     zone = working_zone(design, n_phi2=481, n_u=81)
     found = []
     for z, phi2, u, flank, _ in _undercut_points(design, zone):
@@ -215,13 +219,17 @@ def _culprit(design: Design, kind: str) -> str:
     return "throat_coefficient"
 
 
-def longest_valid_length(design: Design) -> float:
+def longest_valid_length(design: Design, found=None) -> float:
     """Worm length rule: longest symmetric worm with a regular zone and a thread land, mm.
+
+    Args:
+        design: The drive (its worm length is ignored).
+        found: Result of :func:`violations`, when already computed.
 
     Raises:
         DesignError: Even a worm one axial pitch long would be undercut or pointed.
     """
-    found, zone = _violations(design)
+    found, zone = found or violations(design)
     z_reach = max(float(np.abs(zone.points[f][..., 2][
         np.hypot(zone.points[f][..., 0], zone.points[f][..., 1]) <= design.tip_radius]).max())
         for f in FLANKS)
@@ -236,13 +244,17 @@ def longest_valid_length(design: Design) -> float:
     return 2 * half
 
 
-def check_working_zone(design: Design) -> None:
+def check_working_zone(design: Design, found=None) -> None:
     """Refuse a worm whose length reaches an undercut or pointed-thread zone.
+
+    Args:
+        design: The drive.
+        found: Result of :func:`violations`, when already computed.
 
     Raises:
         DesignError: Naming ``worm_length`` (or the geometric culprit) with the reason.
     """
-    found, _ = _violations(design)
+    found, _ = found or violations(design)
     inside = [f for f in found if f[0] <= design.worm_length / 2]
     if inside:
         _, reason, kind = inside[0]

@@ -1,0 +1,167 @@
+"""Figures of the meshing analysis: contact lines, quantities along the lines, sweeps.
+
+Each function returns a :class:`matplotlib.figure.Figure` (Agg canvas, no pyplot state), so
+callers can inspect it or save it with :func:`save_figure`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ..geometry.design import Design
+from ..geometry.envelope import FLANKS
+from ..geometry.mesh import working_zone
+from ..geometry.performance import LABELS, QUANTITIES, UNITS, MeshAnalysis, pair_label
+from ..geometry.sweep import SweepResult
+from .atomic import atomic_path
+
+_FLANK_STYLE = {"A": "-", "B": "--"}
+_PAPER_PAIRS = ("entry", "pair 2", "pair 3", "pair 4", "exit")
+
+
+def _figure(width: float, height: float) -> Figure:
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _axis_label(name: str) -> str:
+    return f"{LABELS[name]} ({UNITS[name]})"
+
+
+def _colour(pair: int, n_pairs: int):
+    from matplotlib import colormaps
+
+    return colormaps["viridis"](0.85 * (pair - 1) / max(1, n_pairs - 1))
+
+
+def save_figure(fig: Figure, path, dpi: int = 130) -> None:
+    """Save ``fig`` to ``path`` atomically (PNG inferred from the suffix)."""
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi)
+
+
+def plot_contact_lines(design: Design, analysis: MeshAnalysis, n_family: int = 41) -> Figure:
+    """Contact lines on the developed roller (two developments) and on the worm.
+
+    Thin grey lines: the contact lines a roller carries over the whole working zone (one per
+    wheel angle, ``n_family`` of them), i.e. the contact zone of Fig. 6-9 of the paper.
+    Coloured: the pairs in mesh at ``analysis.phi1``; flank A solid, flank B dashed.
+
+    Args:
+        design: The drive analysed.
+        analysis: Result of :func:`~rollerworm.geometry.performance.analyze_mesh`.
+        n_family: Wheel angles sampled for the grey family.
+
+    Returns:
+        Figure with axes (theta R, u), (x4, y4) of eq. (21) and worm (z1, angle).
+    """
+    fig = _figure(15, 5)
+    ax_dev, ax_21, ax_worm = fig.subplots(1, 3)
+    env = design.envelope
+    zone = working_zone(design, n_phi2=n_family, n_u=81)
+    family = "contact lines over the working zone"
+    for flank in FLANKS:
+        for i, phi2 in enumerate(zone.phi2):
+            act = zone.active[flank][i]
+            if act.sum() < 2:
+                continue
+            u = zone.u[act]
+            th = np.mod(env.theta(u, phi2, flank), 2 * np.pi)
+            style = dict(color="0.8", lw=0.6, ls=_FLANK_STYLE[flank], label=family)
+            ax_dev.plot(th * design.R, u, **style)
+            ax_21.plot(u * np.sin(th), u * np.cos(th), **style)
+            family = "_nolegend_"
+    for line in analysis.lines:
+        colour = _colour(line.pair, analysis.n_pairs)
+        label = (f"{pair_label(line.pair, analysis.n_pairs)} "
+                 f"(phi2 = {math.degrees(line.phi2):+.1f} deg), flank {line.flank}")
+        th = np.mod(line.theta, 2 * np.pi)
+        style = dict(color=colour, lw=2, ls=_FLANK_STYLE[line.flank], label=label)
+        ax_dev.plot(th * design.R, line.u, **style)
+        ax_21.plot(line.u * np.sin(th), line.u * np.cos(th), **style)
+        psi = np.degrees(np.arctan2(line.points[:, 1], line.points[:, 0]))
+        ax_worm.plot(line.points[:, 2], psi, **style)
+    ax_dev.set(xlabel="developed roller circumference theta R (mm)",
+               ylabel="u along roller axis (mm)", xlim=(0, 2 * np.pi * design.R),
+               title="roller surface, developed (theta R, u)")
+    ax_21.set(xlabel="x4 = u sin(theta) (mm)", ylabel="y4 = u cos(theta) (mm)",
+              title="roller surface, paper eq. (21)")
+    ax_21.set_aspect("equal", adjustable="datalim")
+    ax_worm.set(xlabel="z1 along worm axis (mm)", ylabel="angle about worm axis (deg)",
+                title=f"worm flank at phi1 = {math.degrees(analysis.phi1):.1f} deg")
+    for ax in (ax_dev, ax_21, ax_worm):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="best")
+    return fig
+
+
+def plot_performance(analysis: MeshAnalysis) -> Figure:
+    """Each meshing quantity along the contact line of every pair (flank A solid, B dashed).
+
+    Args:
+        analysis: Result of :func:`~rollerworm.geometry.performance.analyze_mesh`.
+
+    Returns:
+        Figure with one axis per quantity of :data:`QUANTITIES`, against ``u`` (mm).
+    """
+    fig = _figure(12, 8)
+    axes = fig.subplots(2, 2).ravel()
+    for ax, name in zip(axes, QUANTITIES):
+        for line in analysis.lines:
+            ax.plot(line.u, line.values[name], color=_colour(line.pair, analysis.n_pairs),
+                    ls=_FLANK_STYLE[line.flank],
+                    label=f"{pair_label(line.pair, analysis.n_pairs)}, flank {line.flank}")
+        ax.set(xlabel="position along contact line: u on roller axis (mm)",
+               ylabel=_axis_label(name))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"meshing quantities at phi1 = {math.degrees(analysis.phi1):.1f} deg, "
+                 f"roller {analysis.roller_spin}, worm at 1 rad/s")
+    return fig
+
+
+def plot_sweep(result: SweepResult, unit: str = "") -> Figure:
+    """Per-pair means against the swept value, like the paper's Fig. 10-13.
+
+    Pairs shown: entry, pair 2, pair 3, pair 4 and exit (as in the paper); flank A solid,
+    flank B dashed. Infeasible values are not plotted; they are listed in the title.
+
+    Args:
+        result: Result of :func:`~rollerworm.geometry.sweep.run_sweep`.
+        unit: Unit of the swept key, for the x label.
+
+    Returns:
+        Figure with one axis per quantity of :data:`QUANTITIES`.
+    """
+    fig = _figure(12, 8)
+    axes = fig.subplots(2, 2).ravel()
+    ok = [p for p in result.points if p.feasible]
+    for ax, name in zip(axes, QUANTITIES):
+        for k, label in enumerate(_PAPER_PAIRS):
+            for flank in FLANKS:
+                xs, ys = [], []
+                for point in ok:
+                    for pm in point.pairs:
+                        if pm.label == label and pm.flank == flank:
+                            xs.append(point.value)
+                            ys.append(pm.means[name])
+                if xs:
+                    ax.plot(xs, ys, marker="o", ms=3, ls=_FLANK_STYLE[flank],
+                            color=_colour(k + 1, len(_PAPER_PAIRS)),
+                            label=f"{label}, flank {flank}")
+        ax.set(xlabel=f"{result.param}" + (f" ({unit})" if unit else ""),
+               ylabel=f"mean {_axis_label(name)}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    bad = [p.value for p in result.points if not p.feasible]
+    title = (f"sweep of {result.param} at phi1 = {math.degrees(result.phi1):.1f} deg, "
+             f"roller {result.roller_spin}")
+    if bad:
+        title += "\ninfeasible (not plotted): " + ", ".join(f"{v:g}" for v in bad)
+    fig.suptitle(title)
+    return fig
