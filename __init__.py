@@ -23,7 +23,9 @@ __version__ = "0.1.0"
 # public name -> module that defines it (imported on first access)
 _LAZY = {
     "build": "rollerworm.cad.model",
+    "DriveModel": "rollerworm.cad.model",
     "check": "rollerworm.export.check",
+    "CheckResult": "rollerworm.export.check",
 }
 
 __all__ = ["Design", "DesignError", "DriveParams", "Envelope", "describe", "load_params",

@@ -21,6 +21,8 @@ _COMMANDS = {
     "analyze": ("rollerworm.export.analysis_command",
                 "contact lines, curvature, lubrication angle, velocities along the mesh"),
     "sweep": ("rollerworm.export.sweep_command", "parameter study of the meshing quantities"),
+    "check": ("rollerworm.export.check_command",
+              "interference and backlash of worm and roller wheel over a mesh cycle"),
 }
 
 
@@ -76,7 +78,9 @@ def main(argv: list[str] | None = None) -> int:
         params = load_params(args.config, args.overrides)
         return importlib.import_module(args._module).run(args, params)
     except DesignError as exc:
-        print(f"rollerworm: error: {exc}", file=sys.stderr)
+        # one line, even when the reason quotes a multi-line library message
+        message = "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
+        print(f"rollerworm: error: {message}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("rollerworm: interrupted", file=sys.stderr)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from ..geometry.errors import DesignError
 from ..geometry.performance import ROLLER_SPINS, MeshAnalysis, pair_label
+from .options import check_out_dir, phi1_deg
 
 ANALYSIS_COLUMNS = (
     "pair", "phi1_deg", "phi2_deg", "u_mm", "theta_deg", "flank",
@@ -53,9 +54,15 @@ def output_dir(text: str) -> Path:
 
 
 def phi1_radians(deg: float) -> float:
-    """``--phi1`` in radians; refuses NaN and infinities with a :class:`DesignError`."""
+    """``--phi1`` in radians.
+
+    Raises:
+        DesignError: Naming ``--phi1`` when it is NaN, infinite or outside [-360, 360] deg
+            (see :func:`.options.phi1_deg`).
+    """
     from ..geometry.performance import check_mesh_options
 
+    deg = phi1_deg(deg)
     check_mesh_options(deg, ROLLER_SPINS[0])
     return math.radians(deg)
 
@@ -81,10 +88,12 @@ def run(args: argparse.Namespace, params) -> int:
     from .performance_plots import plot_contact_lines, plot_performance, save_figure
     from .tables import write_csv
 
+    # every input is checked before the output folder is created
     phi1 = phi1_radians(args.phi1)
-    out = output_dir(args.out)
+    check_out_dir(args.out)
     design = resolve(params)
     analysis = analyze_mesh(design, phi1, args.roller_spin)
+    out = output_dir(args.out)
     write_csv(out / "analysis.csv", ANALYSIS_COLUMNS, analysis_rows(analysis))
     save_figure(plot_contact_lines(design, analysis), out / "contact_lines.png")
     save_figure(plot_performance(analysis), out / "performance.png")

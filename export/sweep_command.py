@@ -13,6 +13,7 @@ import sys
 
 from ..geometry.performance import QUANTITIES, UNITS
 from .analysis_command import add_mesh_options, output_dir, phi1_radians
+from .options import check_out_dir
 
 SWEEP_COLUMNS = (
     "param", "value", "feasible", "reason", "n_pairs", "pair", "pair_label", "flank",
@@ -50,9 +51,10 @@ def run(args: argparse.Namespace, params) -> int:
     from .performance_plots import plot_sweep, save_figure
     from .tables import write_csv
 
+    # every input is checked before the output folder is created
     values = parse_values(args.values, args.param)
     phi1 = phi1_radians(args.phi1)
-    out = output_dir(args.out)
+    check_out_dir(args.out)
     bar = None
     if not args.quiet and sys.stderr.isatty():
         from tqdm import tqdm
@@ -64,6 +66,7 @@ def run(args: argparse.Namespace, params) -> int:
     finally:
         if bar:
             bar.close()
+    out = output_dir(args.out)
     write_csv(out / "sweep.csv", SWEEP_COLUMNS, sweep_rows(result))
     unit = {f.name: f.metadata["unit"] for f in dataclasses.fields(DriveParams)}[args.param]
     save_figure(plot_sweep(result, unit), out / "sweep.png")

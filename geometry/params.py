@@ -113,17 +113,24 @@ def _check_value(name: str, value: Any) -> Any:
         return value
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise DesignError(f"{name} must be a number, got {type(value).__name__} {value!r}", name)
+    lo, hi, unit = meta["lo"], meta["hi"], meta["unit"]
+    left = "(" if meta["lo_open"] else "["
     if kind is int:
         if isinstance(value, float):
             raise DesignError(f"{name} must be an integer, got {value!r}", name)
-    elif not math.isfinite(value):
-        raise DesignError(f"{name} must be finite, got {value!r}", name)
+        if abs(value) > 10**15:  # too long to print, and beyond every range
+            raise DesignError(f"{name} ({len(str(abs(value)))}-digit integer) is out of range "
+                              f"{left}{lo:g}, {hi:g}]", name)
     else:
-        value = float(value)
-    lo, hi, unit = meta["lo"], meta["hi"], meta["unit"]
+        try:
+            value = float(value)
+        except OverflowError:  # an integer beyond the float range
+            raise DesignError(f"{name} ({len(str(abs(value)))}-digit number) is out of range "
+                              f"{left}{lo:g}, {hi:g}]", name) from None
+        if not math.isfinite(value):
+            raise DesignError(f"{name} must be finite, got {value!r}", name)
     lo_bad = value <= lo if meta["lo_open"] else value < lo
     if lo_bad or value > hi:
-        left = "(" if meta["lo_open"] else "["
         raise DesignError(f"{name} {value:g}{' ' + unit if unit else ''} is out of range "
                           f"{left}{lo:g}, {hi:g}]", name)
     return value

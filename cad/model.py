@@ -1,0 +1,91 @@
+"""Python API: ``build(params_or_design)`` -> the worm, the wheel and their assembly.
+
+Frames: ``worm`` in the worm frame S1 (eq. 22, worm axis z, phi1 = 0, centred on z = 0);
+``wheel`` in the wheel frame S2 (axis z, roller 1's axis through (a, 0, 0)); ``assembly`` in
+the worm fixed frame Sn with both placed at the chosen worm angle (see
+:mod:`rollerworm.cad.assembly`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cadquery as cq
+
+from ..geometry.design import Design, resolve
+from ..geometry.params import DriveParams
+from .assembly import drive_assembly, wheel_assembly
+from .wheel import WheelParts, build_wheel
+from .worm import WormSolid, build_worm
+
+
+@dataclass(frozen=True)
+class DriveModel:
+    """Solids of one drive.
+
+    Attributes:
+        design: The resolved design.
+        worm_solid: Worm B-rep (S1) and construction figures.
+        wheel_parts: Disk, rollers and pins (S2).
+        phi1: Worm angle of the assembly, rad.
+    """
+
+    design: Design
+    worm_solid: WormSolid
+    wheel_parts: WheelParts
+    phi1: float = 0.0
+
+    @property
+    def worm(self) -> cq.Solid:
+        """The worm as a cadquery solid in S1."""
+        return cq.Solid(self.worm_solid.shape)
+
+    @property
+    def wheel(self) -> cq.Assembly:
+        """The wheel's named solids (``disk``, ``roller_01`` .., ``pin_01`` ..) in S2."""
+        return wheel_assembly(self.wheel_parts)
+
+    @property
+    def assembly(self) -> cq.Assembly:
+        """Worm and wheel placed in the worm fixed frame Sn at ``phi1``."""
+        return drive_assembly(self.design, self.worm_solid.shape, self.wheel_parts, self.phi1)
+
+    def to_build123d(self) -> dict:
+        """The parts as build123d objects (build123d is imported only here).
+
+        Returns:
+            ``{"worm": Solid, "wheel": Compound}``; the wheel's children carry the part names
+            as ``label``.
+
+        Raises:
+            ImportError: build123d is not installed (``pip install rollerworm[build123d]``).
+        """
+        import build123d as bd
+
+        children = []
+        for name, shape in self.wheel_parts.named():
+            solid = bd.Solid(shape)
+            solid.label = name
+            children.append(solid)
+        worm = bd.Solid(self.worm_solid.shape)
+        worm.label = "worm"
+        return {"worm": worm, "wheel": bd.Compound(children=children, label="wheel")}
+
+
+def build(params_or_design: DriveParams | Design, phi1_deg: float = 0.0) -> DriveModel:
+    """Build the worm, the wheel and their assembly.
+
+    Args:
+        params_or_design: User parameters (resolved here) or a resolved design.
+        phi1_deg: Worm angle of the assembly, degrees.
+
+    Returns:
+        The drive's solids.
+
+    Raises:
+        DesignError: Invalid parameters or a design whose solids cannot be built.
+    """
+    design = (params_or_design if isinstance(params_or_design, Design)
+              else resolve(params_or_design))
+    return DriveModel(design, build_worm(design), build_wheel(design), math.radians(phi1_deg))

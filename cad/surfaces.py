@@ -1,0 +1,162 @@
+"""Point grids to B-spline faces, sewing, solids of revolution and shape measurements (OCP).
+
+Every function here is independent of the drive: it turns numpy arrays into OCP shapes and
+measures shapes. Lengths in mm.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from OCP.BRep import BRep_Tool
+from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
+from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakePolygon,
+                                BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing)
+from OCP.BRepGProp import BRepGProp
+from OCP.BRepLib import BRepLib
+from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
+from OCP.GeomAbs import GeomAbs_C2
+from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
+from OCP.GProp import GProp_GProps
+from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt
+from OCP.TColgp import TColgp_Array2OfPnt
+from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_SHELL, TopAbs_SOLID, TopAbs_VERTEX
+from OCP.TopExp import TopExp_Explorer
+from OCP.TopoDS import TopoDS, TopoDS_Shape
+from OCP.TopTools import TopTools_ListOfShape
+
+from ..geometry.errors import DesignError
+
+FIT_TOLERANCE = 1e-5  # mm, B-spline approximation tolerance of a grid
+SEW_TOLERANCE = 1e-4  # mm, neighbouring faces share grid lines, so their edges agree this well
+
+
+def bspline_face(grid: np.ndarray, tol: float = FIT_TOLERANCE):
+    """Fit a B-spline surface through a point grid and bound a face by its natural limits.
+
+    Args:
+        grid: Points (n_u, n_v, 3), mm, n_u and n_v >= 2; rows and columns are iso-lines.
+        tol: 3D approximation tolerance, mm.
+
+    Returns:
+        ``TopoDS_Face`` whose four edges are the surface's boundary iso-curves.
+    """
+    n_u, n_v, _ = grid.shape
+    arr = TColgp_Array2OfPnt(1, n_u, 1, n_v)
+    for i in range(n_u):
+        for j in range(n_v):
+            arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, grid[i, j])))
+    fit = GeomAPI_PointsToBSplineSurface(arr, 3, 8, GeomAbs_C2, tol)
+    if not fit.IsDone():
+        raise RuntimeError("B-spline surface fit failed")
+    return BRepBuilderAPI_MakeFace(fit.Surface(), 1e-7).Face()
+
+
+def ruled_grid(lower: np.ndarray, upper: np.ndarray, n: int = 5) -> np.ndarray:
+    """Grid (n, m, 3) of straight segments from ``lower[j]`` to ``upper[j]`` (each (m, 3))."""
+    s = np.linspace(0.0, 1.0, n)[:, None, None]
+    return (1 - s) * lower[None] + s * upper[None]
+
+
+def sew_solid(faces, tol: float = SEW_TOLERANCE):
+    """Sew faces into one closed shell and make an outward-oriented solid of it.
+
+    Raises:
+        RuntimeError: The faces leave free edges or do not form exactly one shell.
+    """
+    sew = BRepBuilderAPI_Sewing(tol)
+    for f in faces:
+        sew.Add(f)
+    sew.Perform()
+    if sew.NbFreeEdges() or sew.NbMultipleEdges():
+        raise RuntimeError(f"sewing left {sew.NbFreeEdges()} free and "
+                           f"{sew.NbMultipleEdges()} multiple edges")
+    shells = subshapes(sew.SewedShape(), TopAbs_SHELL)
+    if len(shells) != 1:
+        raise RuntimeError(f"sewing gave {len(shells)} shells, expected 1")
+    solid = BRepBuilderAPI_MakeSolid(TopoDS.Shell_s(shells[0])).Solid()
+    BRepLib.OrientClosedSolid_s(solid)
+    return solid
+
+
+def revolved(profile_rz) -> TopoDS_Shape:
+    """Solid of revolution about the z axis of a closed (r, z) polygon (mm), r >= 0."""
+    poly = BRepBuilderAPI_MakePolygon()
+    for r, z in profile_rz:
+        poly.Add(gp_Pnt(float(r), 0.0, float(z)))
+    poly.Close()
+    face = BRepBuilderAPI_MakeFace(poly.Wire(), True).Face()
+    return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))).Shape()
+
+
+def _as_list(shapes) -> TopTools_ListOfShape:
+    out = TopTools_ListOfShape()
+    for s in shapes:
+        out.Append(s)
+    return out
+
+
+def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
+    """One Boolean operation on fresh arguments (``"cut"`` or ``"fuse"``).
+
+    Raises:
+        RuntimeError: OCCT reports an error.
+    """
+    op = BRepAlgoAPI_Cut() if kind == "cut" else BRepAlgoAPI_Fuse()
+    op.SetArguments(_as_list(arguments))
+    op.SetTools(_as_list(tools))
+    op.SetRunParallel(True)
+    op.Build()
+    if not op.IsDone():
+        raise RuntimeError(f"Boolean {kind} failed")
+    if kind == "fuse":
+        op.SimplifyResult()
+    return op.Shape()
+
+
+def subshapes(shape, kind) -> list:
+    """Distinct sub-shapes of one topological kind (TopAbs_SOLID, ...)."""
+    out, seen = [], set()
+    exp = TopExp_Explorer(shape, kind)
+    while exp.More():
+        s = exp.Current()
+        key = s.__hash__()
+        if key not in seen:
+            seen.add(key)
+            out.append(s)
+        exp.Next()
+    return out
+
+
+def volume(shape) -> float:
+    """Volume of a solid or compound, mm^3."""
+    props = GProp_GProps()
+    BRepGProp.VolumeProperties_s(shape, props)
+    return props.Mass()
+
+
+def max_tolerance(shape) -> float:
+    """Largest vertex, edge or face tolerance of a shape, mm."""
+    tol = 0.0
+    for kind, get in ((TopAbs_VERTEX, lambda s: BRep_Tool.Tolerance_s(TopoDS.Vertex_s(s))),
+                      (TopAbs_EDGE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Edge_s(s))),
+                      (TopAbs_FACE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Face_s(s)))):
+        for s in subshapes(shape, kind):
+            tol = max(tol, get(s))
+    return tol
+
+
+def single_solid(shape, what: str):
+    """The only solid of ``shape``.
+
+    Raises:
+        DesignError: The shape holds no solid or several (the geometry came apart).
+    """
+    solids = subshapes(shape, TopAbs_SOLID)
+    if len(solids) != 1:
+        raise DesignError(f"{what} came out as {len(solids)} solids instead of one")
+    return TopoDS.Solid_s(solids[0])
+
+
+def face_count(shape) -> int:
+    """Number of faces of a shape."""
+    return len(subshapes(shape, TopAbs_FACE))

@@ -1,0 +1,96 @@
+"""Checks of command-line options shared by the commands.
+
+Every command validates its options (and resolves the design) before it creates anything, so
+a bad input leaves no output folder and no file behind. Each check raises
+:class:`~rollerworm.geometry.errors.DesignError` whose ``parameter`` is the option name.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+from ..geometry.errors import DesignError
+
+PHI1_LIMIT_DEG = 360.0
+"""``--phi1`` must lie in ``[-PHI1_LIMIT_DEG, PHI1_LIMIT_DEG]`` degrees (one worm turn)."""
+
+
+def number_option(value, option: str, lo: float | None = None, hi: float | None = None, *,
+                  lo_open: bool = False, unit: str = "") -> float:
+    """Check a numeric option is finite and inside ``lo``..``hi``.
+
+    Args:
+        value: The parsed option value.
+        option: Option name for the message, e.g. ``"--tolerance"``.
+        lo: Smallest allowed value (``None``: unbounded).
+        hi: Largest allowed value, inclusive (``None``: unbounded).
+        lo_open: ``lo`` itself is not allowed.
+        unit: Unit shown in the message.
+
+    Returns:
+        ``value`` as a float.
+
+    Raises:
+        DesignError: Naming ``option`` when the value is NaN, infinite or out of range.
+    """
+    shown = f"{option} {value!r}{' ' + unit if unit else ''}"
+    try:
+        x = float(value)
+    except (TypeError, ValueError, OverflowError):
+        raise DesignError(f"{shown} is not a number", option) from None
+    if not math.isfinite(x):
+        raise DesignError(f"{shown} must be a finite number", option)
+    too_low = lo is not None and (x <= lo if lo_open else x < lo)
+    if too_low or (hi is not None and x > hi):
+        left = "(" if lo_open else "["
+        lo_s = "-inf" if lo is None else f"{lo:g}"
+        hi_s = "inf)" if hi is None else f"{hi:g}]"
+        raise DesignError(f"{shown} is out of range {left}{lo_s}, {hi_s}", option)
+    return x
+
+
+def phi1_deg(value) -> float:
+    """Check a worm angle ``--phi1`` in degrees: finite and within one turn either way.
+
+    Returns:
+        The angle, degrees.
+
+    Raises:
+        DesignError: Naming ``--phi1``.
+    """
+    return number_option(value, "--phi1", -PHI1_LIMIT_DEG, PHI1_LIMIT_DEG, unit="deg")
+
+
+def check_out_dir(text: str | os.PathLike) -> Path:
+    """Check ``--out`` can become an output folder, creating nothing.
+
+    The folder may exist (then it must be a writable folder) or be missing (then its nearest
+    existing ancestor must be a writable folder, so ``mkdir -p`` will succeed).
+
+    Returns:
+        The path.
+
+    Raises:
+        DesignError: Naming ``--out`` when it is a file, lies under a file, or is not writable.
+    """
+    path = Path(text)
+    shown = f"--out {str(text)!r}"
+    try:
+        if path.exists():
+            if not path.is_dir():
+                raise DesignError(f"{shown} is a file, not a folder", "--out")
+            anchor = path
+        else:
+            anchor = path.parent
+            while not anchor.exists() and anchor != anchor.parent:
+                anchor = anchor.parent
+            if not anchor.is_dir():
+                raise DesignError(f"{shown} cannot be created: {str(anchor)!r} is a file, "
+                                  "not a folder", "--out")
+    except OSError as exc:
+        raise DesignError(f"{shown} cannot be used: {exc.strerror or exc}", "--out") from None
+    if not os.access(anchor, os.W_OK | os.X_OK):
+        raise DesignError(f"{shown} is not writable ({str(anchor)!r})", "--out")
+    return path

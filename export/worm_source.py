@@ -1,0 +1,174 @@
+"""Where the checked worm comes from: a mesh file, a solid in memory, or the design.
+
+The checker works on one tessellated worm (:class:`WormMesh`) in the worm frame ``S1`` (axis
+``z1``, mm). Sources:
+
+* ``.stl`` (or any mesh format trimesh reads): used as is; its own tessellation tolerance is
+  whatever the file was written with;
+* ``.step`` / ``.stp``: read with cadquery and tessellated with chordal tolerance ``tol / 2``;
+* a manifold3d ``Manifold``, a ``trimesh.Trimesh`` or a cadquery/OCP shape in memory;
+* nothing: the worm is built from the design by the CAD function
+  :data:`CAD_WORM_FUNCTION` when that module provides it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import manifold3d as m3d
+import numpy as np
+
+from ..geometry.errors import DesignError
+
+# module, function of the B-rep worm builder: function(design) -> WormSolid (``.shape``) or shape
+CAD_WORM_FUNCTION = ("rollerworm.cad.worm", "build_worm")
+
+
+@dataclass(frozen=True)
+class WormMesh:
+    """A watertight worm mesh.
+
+    Attributes:
+        vertices: (n, 3) float, worm frame, mm.
+        faces: (m, 3) int triangles.
+        solid: The same mesh as a manifold3d solid.
+        source: Human-readable origin (file name, "design", "memory").
+    """
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    solid: m3d.Manifold
+    source: str
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """Axis-aligned bounds ``[[xmin, ymin, zmin], [xmax, ymax, zmax]]``, mm."""
+        return np.array([self.vertices.min(0), self.vertices.max(0)])
+
+
+def _from_arrays(vertices, faces, source: str) -> WormMesh:
+    vertices = np.ascontiguousarray(vertices, dtype=np.float64)
+    faces = np.ascontiguousarray(faces, dtype=np.uint32)
+    if len(faces) == 0 or vertices.ndim != 2 or vertices.shape[1] != 3:
+        raise DesignError(f"worm {source} holds no triangle mesh", None)
+    mesh = m3d.Mesh(vert_properties=vertices.astype(np.float32), tri_verts=faces)
+    mesh.merge()
+    solid = m3d.Manifold(mesh)
+    if solid.status() != m3d.Error.NoError or solid.is_empty():
+        raise DesignError(f"worm {source} is not a closed manifold solid "
+                          f"({solid.status().name})", None)
+    out = solid.to_mesh()
+    return WormMesh(np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
+                    np.asarray(out.tri_verts), solid, source)
+
+
+def _from_manifold(solid: m3d.Manifold, source: str) -> WormMesh:
+    if solid.is_empty():
+        raise DesignError(f"worm {source} is empty", None)
+    out = solid.to_mesh()
+    return WormMesh(np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
+                    np.asarray(out.tri_verts), solid, source)
+
+
+def _from_shape(shape, tol: float, source: str) -> WormMesh:
+    import cadquery as cq
+
+    wrapped = shape if isinstance(shape, cq.Shape) else cq.Shape.cast(shape)
+    verts, tris = wrapped.tessellate(tol / 2, 0.1)
+    return _from_arrays([v.toTuple() for v in verts], tris, source)
+
+
+@contextlib.contextmanager
+def _occt_silenced():
+    """Detach the OCCT message printers (which write to stdout) for the duration."""
+    from OCP.Message import Message
+
+    messenger = Message.DefaultMessenger_s()
+    printers = list(messenger.Printers())
+    for printer in printers:
+        messenger.RemovePrinter(printer)
+    try:
+        yield
+    finally:
+        for printer in printers:
+            messenger.AddPrinter(printer)
+
+
+def load_worm(path: str | Path, tol: float) -> WormMesh:
+    """Read a worm from a mesh or STEP file.
+
+    Args:
+        path: ``.stl``/``.obj``/``.ply``/... (trimesh) or ``.step``/``.stp`` (cadquery).
+        tol: Check tolerance, mm; STEP faces are tessellated with ``tol / 2``.
+
+    Returns:
+        The worm mesh.
+
+    Raises:
+        DesignError: Missing or unreadable file, or not a closed solid.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise DesignError(f"worm file {str(path)!r} does not exist", None)
+    try:
+        if path.suffix.lower() in (".step", ".stp"):
+            import cadquery as cq
+
+            with _occt_silenced():  # the STEP parser prints its errors on stdout
+                shape = cq.importers.importStep(str(path))
+            return _from_shape(shape, tol, path.name)
+        import trimesh
+
+        mesh = trimesh.load(str(path), force="mesh", process=True)
+    except DesignError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - any reader failure is a user input problem
+        raise DesignError(f"worm file {str(path)!r} cannot be read: {exc}", None) from None
+    return _from_arrays(mesh.vertices, mesh.faces, path.name)
+
+
+def cad_worm_builder():
+    """The CAD worm function ``f(design) -> shape`` if the CAD module provides it, else None."""
+    module, name = CAD_WORM_FUNCTION
+    try:
+        return getattr(importlib.import_module(module), name, None)
+    except ImportError:
+        return None
+
+
+def worm_mesh(worm, design, tol: float) -> WormMesh:
+    """Turn any accepted worm source into a :class:`WormMesh`.
+
+    Args:
+        worm: ``None`` (build from ``design`` with the CAD function), a path, a
+            :class:`WormMesh`, a manifold3d ``Manifold``, a ``trimesh.Trimesh`` or a
+            cadquery/OCP shape.
+        design: The drive (used only when ``worm`` is ``None``).
+        tol: Check tolerance, mm.
+
+    Returns:
+        The worm mesh.
+
+    Raises:
+        DesignError: The source cannot be read, or no CAD worm builder exists yet.
+    """
+    if isinstance(worm, WormMesh):
+        return worm
+    if isinstance(worm, (str, Path)):
+        return load_worm(worm, tol)
+    if isinstance(worm, m3d.Manifold):
+        return _from_manifold(worm, "memory")
+    if worm is None:
+        build = cad_worm_builder()
+        if build is None:
+            raise DesignError("no worm given and the CAD worm builder "
+                              f"{'.'.join(CAD_WORM_FUNCTION)} is not available; "
+                              "pass --worm FILE", None)
+        built = build(design)
+        return _from_shape(getattr(built, "shape", built), tol, "design")
+    if hasattr(worm, "vertices") and hasattr(worm, "faces"):
+        return _from_arrays(worm.vertices, worm.faces, "memory")
+    return _from_shape(worm, tol, "memory")

@@ -1,0 +1,89 @@
+"""``rollerworm build``: files, report, atomic writes and one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from rollerworm.cli import main
+from cad_samples import SAMPLES_DIR
+
+SAMPLE = str(SAMPLES_DIR / "paper-a75-z20.toml")
+
+
+@pytest.fixture(scope="module")
+def build_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("build")
+    assert main(["build", SAMPLE, "--out", str(out), "--quiet", "--phi1", "5",
+                 "--formats", "step,stl,3mf,glb"]) == 0
+    return out
+
+
+def test_build_writes_every_file_and_no_temporaries(build_dir):
+    names = {p.name for p in build_dir.iterdir()}
+    assert names == {"worm.step", "wheel.step", "assembly.step", "worm.stl", "wheel.stl",
+                     "worm.3mf", "assembly.glb", "preview.png", "report.json"}
+    assert all(p.stat().st_size > 0 for p in build_dir.iterdir())
+
+
+def test_report_holds_design_summary_and_measured_figures(build_dir):
+    from rollerworm.geometry.design import describe, resolve
+    from rollerworm.geometry.params import load_params
+
+    report = json.loads((build_dir / "report.json").read_text())
+    summary = describe(resolve(load_params(SAMPLE)))
+    assert set(summary) <= set(report)
+    assert report["worm_length_mm"] == pytest.approx(summary["worm_length_mm"])
+    assert report["max_flank_deviation_mm"] <= 1e-3
+    assert report["worm_face_count"] > 4 and report["wheel_solid_count"] == 41
+    assert report["assembly_phi2_deg"] == pytest.approx(5 / 20)
+    assert report["timings"]["total_s"] > 0
+
+
+def test_stl_file_volume_matches_step_volume(build_dir):
+    import cadquery as cq
+    import trimesh
+
+    mesh = trimesh.load(build_dir / "worm.stl")
+    step = cq.importers.importStep(str(build_dir / "worm.step")).solids().vals()
+    assert mesh.is_watertight and len(step) == 1
+    assert mesh.volume == pytest.approx(step[0].Volume(), rel=1e-3)
+
+
+def test_preview_is_a_png_image(build_dir):
+    from matplotlib.image import imread
+
+    img = imread(build_dir / "preview.png")
+    assert img.ndim == 3 and img.shape[0] > 100 and np.ptp(img[..., :3]) > 0.2
+
+
+def test_unwritable_out_is_a_one_line_error(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    assert main(["build", SAMPLE, "--out", str(blocker / "sub"), "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--out" in err[0]
+
+
+@pytest.mark.parametrize("args, word", [(["--set", "roller_radius=-1"], "roller_radius"),
+                                        (["--formats", "step,obj"], "--formats"),
+                                        (["--stl-tolerance", "0"], "--stl-tolerance")])
+def test_bad_input_fails_before_anything_is_written(tmp_path, capsys, args, word):
+    out = tmp_path / "out"
+    assert main(["build", SAMPLE, "--out", str(out), "--quiet", *args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and word in err[0]
+    assert not (out / "report.json").exists()
+
+
+def test_failed_write_leaves_no_file_that_looks_finished(tmp_path):
+    from rollerworm.export.files import atomic_path
+
+    target = tmp_path / "worm.step"
+    with pytest.raises(RuntimeError):
+        with atomic_path(target) as tmp:
+            tmp.write_text("half")
+            raise RuntimeError("boom")
+    assert list(tmp_path.iterdir()) == []
