@@ -17,12 +17,11 @@ Rules (every one can be overridden by setting the key):
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from .envelope import FLANKS, Envelope
+from .envelope import Envelope
 from .errors import DesignError
 from .params import DriveParams
 
@@ -85,13 +84,7 @@ class Design:
 
     def with_length(self, worm_length: float) -> "Design":
         """Copy with another worm length (used by the length rule)."""
-        return _replace(self, worm_length=worm_length)
-
-
-def _replace(design: Design, **changes) -> Design:
-    import dataclasses
-
-    return dataclasses.replace(design, **changes)
+        return dataclasses.replace(self, worm_length=worm_length)
 
 
 def _rule(params: DriveParams, name: str, value: float) -> float:
@@ -142,12 +135,18 @@ def resolve(params: DriveParams) -> Design:
     found = limits.violations(design)
     longest = limits.longest_valid_length(design, found)
     if p.worm_length is None:
-        return design.with_length(longest)
-    limits.check_working_zone(design, found)
-    if design.worm_length > longest + 1e-6:
-        return _replace(design, warnings=design.warnings + (
-            f"worm_length {design.worm_length:g} mm is longer than the rollers reach "
-            f"({longest:.1f} mm): the ends carry plain blank",))
+        design = design.with_length(longest)
+    else:
+        limits.check_working_zone(design, found)
+        if design.worm_length > longest + 1e-6:
+            design = dataclasses.replace(design, warnings=design.warnings + (
+                f"worm_length {design.worm_length:g} mm is longer than the rollers reach "
+                f"({longest:.1f} mm): the ends carry plain blank",))
+    section = (design.worm_length - design.split_gap) / 2
+    if design.layout == "split" and section < design.axial_pitch:
+        _fail(p, "split_gap", f"leaves split sections of {section:.2f} mm on a "
+                              f"{design.worm_length:.2f} mm worm: each section needs at least "
+                              f"one axial pitch ({design.axial_pitch:.2f} mm)")
     return design
 
 
@@ -195,13 +194,6 @@ def _check_proportions(d: Design) -> None:
                                         f"a - R - pin diameter = {inner:.2f} mm")
     if d.pin_diameter >= 2 * d.R:
         _fail(p, "pin_diameter", f"must be smaller than the roller diameter {2 * d.R:g} mm")
-    if d.layout == "split" and d.split_gap >= d.worm_length and d.params.worm_length:
-        _fail(p, "split_gap", f"is longer than the worm ({d.worm_length:g} mm)")
-
-
-def flanks_of(design: Design) -> tuple[str, ...]:
-    """Flanks the worm of this design carries (both in both layouts, on different sections)."""
-    return FLANKS
 
 
 def describe(design: Design) -> dict:

@@ -18,7 +18,7 @@ import numpy as np
 from .design import Design
 from .envelope import FLANKS
 from .errors import DesignError
-from .mesh import active_mask, reach_angle, working_zone
+from .mesh import reach_angle, working_zone
 
 _LENGTH_MARGIN = 0.5  # mm kept between a violation and the worm end face
 

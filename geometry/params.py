@@ -17,9 +17,6 @@ from typing import Any, Mapping, Sequence
 
 from .errors import DesignError
 
-_INF = math.inf
-
-
 def _p(default, kind, lo=None, hi=None, *, lo_open=False, unit="", doc="", choices=None):
     """Field with validation metadata (kind: float, int or str)."""
     return field(default=default, metadata=dict(kind=kind, lo=lo, hi=hi, lo_open=lo_open,

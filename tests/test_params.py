@@ -67,6 +67,7 @@ BAD = [
     (["wheel_bore_diameter=130"], "wheel_bore_diameter", "roller circle"),
     (["pin_diameter=15"], "pin_diameter", "roller diameter"),
     (["worm_chamfer=-1"], "worm_chamfer", "out of range"),
+    (["layout=split", "split_gap=60"], "split_gap", "one axial pitch"),
 ]
 
 
