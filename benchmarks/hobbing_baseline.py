@@ -47,7 +47,9 @@ def _affine(design: Design, phi1: float, phi2: float) -> np.ndarray:
     return np.column_stack([pts[1] - pts[0], pts[2] - pts[0], pts[3] - pts[0], pts[0]])
 
 
-def _cutters(design: Design, n_positions: int, segments: int, phase: float) -> m3d.Manifold:
+def _cutter_list(design: Design, n_positions: int, segments: int, phase: float,
+                 z_range: tuple | None = None) -> list:
+    """The placed cutter solids; with ``z_range``, only those whose box meets that z slab."""
     reach = reach_angle(design)
     # polygon vertices at R / cos(pi/n): the polygon contains the true cylinder
     radius = design.R / math.cos(math.pi / segments)
@@ -59,8 +61,18 @@ def _cutters(design: Design, n_positions: int, segments: int, phase: float) -> m
         shift = 2 * math.pi * k / design.z1
         for p in phi1:
             mat = _affine(design, p + shift, design.i21 * p + phase)
-            parts.append(body.transform(mat))
-    return m3d.Manifold.batch_boolean(parts, m3d.OpType.Add)
+            part = body.transform(mat)
+            if z_range is not None:
+                box = part.bounding_box()
+                if box[5] < z_range[0] or box[2] > z_range[1]:
+                    continue  # cannot touch the slab: leaves the cut unchanged
+            parts.append(part)
+    return parts
+
+
+def _cutters(design: Design, n_positions: int, segments: int, phase: float) -> m3d.Manifold:
+    return m3d.Manifold.batch_boolean(_cutter_list(design, n_positions, segments, phase),
+                                      m3d.OpType.Add)
 
 
 def hobbed_worm(design: Design, n_positions: int = 1440, segments: int = 128,
@@ -84,17 +96,22 @@ def hobbed_worm(design: Design, n_positions: int = 1440, segments: int = 128,
     g = design.split_gap / 2
     half = L / 2 - g
     core_r = design.root_radius
+    # the core needs no cut: the cutter occupies y_n >= root radius (its end face is the plane
+    # u = y_n = root radius, tangent to the core), so it meets the core polygon only on its
+    # boundary
     core = m3d.Manifold.cylinder(L, core_r, core_r, _segments(core_r, tolerance), center=True)
     sections = []
     for sign, relieve in ((-1, -eps), (1, eps)):
+        z0 = g if sign > 0 else -L / 2
         sec = m3d.Manifold.cylinder(half, tip, tip, _segments(tip, tolerance))
-        sec = sec.translate((0, 0, g if sign > 0 else -L / 2))
+        sec = sec.translate((0, 0, z0))
+        # each section is cut only by the cutters reaching its z range (the others miss it)
         cut = m3d.Manifold.batch_boolean(
-            [_cutters(design, n_positions, segments, 0.0),
-             _cutters(design, n_positions, segments, relieve)], m3d.OpType.Add)
+            _cutter_list(design, n_positions, segments, 0.0, (z0, z0 + half))
+            + _cutter_list(design, n_positions, segments, relieve, (z0, z0 + half)),
+            m3d.OpType.Add)
         sections.append(sec - cut)
-    return m3d.Manifold.batch_boolean(sections + [core - _cutters(design, n_positions, segments, 0.0)],
-                                      m3d.OpType.Add)
+    return m3d.Manifold.batch_boolean(sections + [core], m3d.OpType.Add)
 
 
 def to_trimesh(worm: m3d.Manifold) -> trimesh.Trimesh:

@@ -13,7 +13,7 @@ jobs:
       - name: Install
         run: pip install -e ".[test]"
       - name: Build the worm
-        run: rollerworm build samples/paper-a75-z20.toml --quiet   # writes the worm STEP/STL
+        run: rollerworm build samples/paper-a75-z20.toml --out out --quiet   # worm.step, worm.stl, ...
       - name: Interference and backlash over one mesh cycle
         run: |
           rollerworm check samples/paper-a75-z20.toml --worm out/worm.step \

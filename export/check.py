@@ -7,7 +7,10 @@ each step every roller, its pin and the wheel disk are placed by the drive kinem
 * exact parts against the worm mesh vertices (:mod:`.clearance`): penetration depth per part,
   rollers touching each flank, and the free angular play of the wheel in closed form;
 * manifold3d booleans (:mod:`.interference`): intersection volume of each part, shrunk by the
-  tolerance, with the worm solid; rollers whose bounding box misses the worm's are skipped.
+  tolerance, with the worm solid; rollers whose bounding box misses the worm's are skipped, and
+  so is every part that the exact triangle test of :mod:`.prefilter` proves disjoint from the
+  worm mesh (its volume is then exactly zero, so no detection is lost). ``prefilter=False``
+  sends every part whose box meets the worm to manifold3d (the slow reference method).
 
 Pass criteria, with ``tol`` the tessellation tolerance (mm):
 
@@ -34,7 +37,8 @@ from ..geometry.envelope import FLANKS
 from ..geometry.mesh import working_zone
 from ..geometry.params import DriveParams
 from .clearance import CandidateVertices, step_clearance
-from .interference import VOLUME_EPS, WormWedges, step_volumes
+from .interference import VOLUME_EPS, WormWedges, placed_parts, step_volumes
+from .prefilter import MARGIN, WormTriangles, flag_disk, flag_rollers
 from .wheel_parts import PART_KINDS, WheelGeometry, roller_affine
 from .worm_source import WormMesh, worm_mesh
 
@@ -96,7 +100,9 @@ class CheckResult:
         flank_contacts: (steps, 2) rollers touching flank A / B per step.
         passive_contacts: Split layout: rollers touching the passive flank of a section
             (flank B on section A at ``z1 < 0``, flank A on section B), per step; zeros else.
-        rollers_tested: Rollers tested with booleans per step (bounding box meets the worm).
+        rollers_tested: Rollers tested per step (bounding box meets the worm): triangle test,
+            then a boolean if that cannot rule out contact.
+        boolean_parts: Parts (roller, pin, wheel) sent to manifold3d per step.
         worm_source: Where the worm came from.
     """
 
@@ -122,6 +128,7 @@ class CheckResult:
     flank_contacts: np.ndarray
     passive_contacts: np.ndarray
     rollers_tested: np.ndarray
+    boolean_parts: np.ndarray
     worm_source: str = field(default="")
 
     def failures(self) -> list[Finding]:
@@ -151,7 +158,8 @@ class CheckResult:
                 rollers_in_contact=int(self.rollers_in_contact[k]),
                 flank_contacts=dict(zip(FLANKS, map(int, self.flank_contacts[k]))),
                 passive_contacts=int(self.passive_contacts[k]),
-                rollers_tested=int(self.rollers_tested[k])))
+                rollers_tested=int(self.rollers_tested[k]),
+                boolean_parts=int(self.boolean_parts[k])))
         return dict(passed=self.passed, interference=self.interference,
                     backlash_exceeded=self.backlash_exceeded,
                     backlash_arcsec=_finite(self.backlash_arcsec),
@@ -197,7 +205,8 @@ def _design(params_or_design) -> Design:
 
 def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
           tolerance: float = DEFAULT_TOLERANCE, max_backlash_arcsec: float | None = None,
-          phase_error_arcsec: float = 0.0, progress: bool = False) -> CheckResult:
+          phase_error_arcsec: float = 0.0, progress: bool = False,
+          prefilter: bool = True) -> CheckResult:
     """Check a worm against the roller wheel of a design over one mesh cycle.
 
     Args:
@@ -211,6 +220,8 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
         max_backlash_arcsec: Backlash limit, arcsec; default :func:`default_max_backlash_arcsec`.
         phase_error_arcsec: Wheel angle error added to the kinematic wheel angle, arcsec.
         progress: Show a tqdm progress bar on stderr.
+        prefilter: Skip the boolean of parts the exact triangle test proves disjoint from the
+            worm (same result, much faster); ``False`` runs it for every tested part.
 
     Returns:
         The :class:`CheckResult`.
@@ -233,6 +244,13 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
     cand = CandidateVertices.of(mesh.vertices, geom, tolerance)
     solids = geom.shrunk_solids(tolerance)
     wedges = WormWedges.split(mesh.solid, mesh.vertices, _WEDGES)
+    bounds = geom.shrunk_bounds(tolerance)
+    tris = None
+    # the triangle test proves disjointness only for parts reaching outside the worm (u_max)
+    if prefilter and geom.u_max > wedges.r_max + MARGIN:
+        tris = WormTriangles.of(mesh.vertices, mesh.faces, geom.u_min - tolerance)
+        radii = {k: bounds[k][0] for k in ("roller", "pin")}
+        slabs = {k: bounds[k][1:] for k in ("roller", "pin")}
     z2, pitch = design.z2, 2 * math.pi / design.z2
 
     phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
@@ -246,6 +264,7 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
     flank_contacts = np.zeros((steps, 2), int)
     passive = np.zeros(steps, int)
     tested = np.zeros(steps, int)
+    n_bool = np.zeros(steps, int)
 
     iterator = range(steps)
     if progress:
@@ -263,8 +282,14 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
                              + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0)))
         phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
         mats = {j: roller_affine(design, p1, phi2_0 + j * pitch) for j in range(z2)}
-        v, tested[k] = step_volumes(wedges, solids, mats, mats[0], z2, p1,
-                                    geom.u_min - tolerance)
+        placed = placed_parts(wedges, solids, mats, mats[0])
+        flags = None
+        if tris is not None:
+            flags = (flag_rollers(tris, {j: mats[j] for j in placed[0]}, radii, slabs),
+                     placed[1] is not None and flag_disk(tris, mats[0], (-geom.a, 0.0),
+                                                         *bounds["wheel"]))
+        v, tested[k], n_bool[k] = step_volumes(wedges, solids, mats, mats[0], z2, p1,
+                                               geom.u_min - tolerance, flags, placed)
         for kind in PART_KINDS:
             pen_j[kind][k] = int(np.argmax(c.depth[kind]))
             pen[kind][k] = c.depth[kind][pen_j[kind][k]]
@@ -295,4 +320,4 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
         upper_arcsec=upper / ARCSEC, lower_arcsec=lower / ARCSEC, step_backlash_arcsec=play,
         step_penetration_mm=pen, step_volume_mm3=vol, rollers_in_contact=in_contact,
         flank_contacts=flank_contacts, passive_contacts=passive, rollers_tested=tested,
-        worm_source=mesh.source)
+        boolean_parts=n_bool, worm_source=mesh.source)

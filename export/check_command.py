@@ -33,6 +33,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="backlash limit, arcsec (default 2 tol / (a s_min), see docs)")
     parser.add_argument("--phase-error-arcsec", type=float, default=0.0, metavar="X",
                         help="wheel angle error added to the kinematic wheel angle, arcsec")
+    parser.add_argument("--all-booleans", action="store_true",
+                        help="run the manifold boolean for every part whose box meets the worm, "
+                             "not only where the exact triangle test allows contact (slow "
+                             "reference; same result)")
     parser.add_argument("--json", action="store_true", help="print every step's numbers as JSON")
 
 
@@ -64,7 +68,8 @@ def run(args: argparse.Namespace, params) -> int:
     result = check(params, worm=args.worm, steps=args.steps, tolerance=args.tolerance,
                    max_backlash_arcsec=args.max_backlash_arcsec,
                    phase_error_arcsec=args.phase_error_arcsec,
-                   progress=not args.quiet and sys.stderr.isatty())
+                   progress=not args.quiet and sys.stderr.isatty(),
+                   prefilter=not getattr(args, "all_booleans", False))
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     elif not args.quiet:

@@ -105,6 +105,20 @@ class WheelGeometry:
         wheel = (outer - bore).translate((-self.a, 0.0, 0.0))
         return {"roller": roller, "pin": pin, "wheel": wheel, "assembly": roller + pin}
 
+    def shrunk_bounds(self, tol: float) -> dict:
+        """True solids of revolution containing the :meth:`shrunk_solids` (for :mod:`.prefilter`).
+
+        Returns:
+            ``"roller"`` / ``"pin"``: (radius, u0, u1) of a cylinder about the roller axis;
+            ``"wheel"``: (r_in, r_out, u0, u1) of an annulus about the wheel axis ``(-a, 0)``.
+            Polygon vertices of the outer walls lie on these radii (inscribed), the bore
+            polygon is circumscribed around ``r_in``, so each polygonal part lies inside.
+        """
+        return {"roller": (self.R - tol, self.u_min + tol, self.u_max),
+                "pin": (self.pin_radius - tol, self.u_min + tol, self.top - tol),
+                "wheel": (self.bore_radius + tol, self.outer_radius - tol, self.u_max + tol,
+                          self.top - tol)}
+
 
 def roller_affine(design: Design, phi1: float, phi2: float) -> np.ndarray:
     """Affine 3x4 matrix mapping roller-frame points of a roller at ``phi2`` into the worm frame.

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
-import math
 import os
 from pathlib import Path
 
@@ -35,7 +34,9 @@ ROOT = Path(__file__).resolve().parents[1]
 SAMPLE = ROOT / "samples" / "paper-a75-z20.toml"
 SPLIT = ROOT / "samples" / "split.toml"
 HOB_N = int(os.environ.get("ROLLERWORM_TEST_HOB_N", "720"))  # scallop ~9 um at 720
-TOL = 0.015  # mm, above the hobbed worm's deviation from eq. 22 at HOB_N
+# cutter polygon segments: circumscribed, widens the groove by R (1/cos(pi/n) - 1) = 3.7 um at 96
+HOB_SEGMENTS = int(os.environ.get("ROLLERWORM_TEST_HOB_SEGMENTS", "96"))
+TOL = 0.015  # mm, above the hobbed worm's deviation from eq. 22 at HOB_N, HOB_SEGMENTS
 STEPS = 12
 
 
@@ -48,17 +49,25 @@ def _baseline():
 
 
 @pytest.fixture(scope="session")
-def worm_for(request):
-    """worm_for(config, *overrides) -> STL path of that design's worm (the single switch)."""
-    cache = Path(request.config.cache.mkdir("hobbed-worms"))
+def worm_for(request, tmp_path_factory):
+    """worm_for(config, *overrides) -> STL path of that design's worm (the single switch).
+
+    Hobbed worms are kept in the pytest cache (``-p no:cacheprovider``: a session temp dir),
+    keyed by the config, the overrides, HOB_N, HOB_SEGMENTS and the hobbing code.
+    """
+    cache_plugin = getattr(request.config, "cache", None)
+    cache = (Path(cache_plugin.mkdir("hobbed-worms")) if cache_plugin is not None
+             else tmp_path_factory.mktemp("hobbed-worms"))
     hob = _baseline()
+    code = (ROOT / "benchmarks" / "hobbing_baseline.py").read_text()
 
     def make(config, *overrides):
-        key = hashlib.sha1(repr((Path(config).read_text(), overrides, HOB_N)).encode()).hexdigest()
+        key = repr((Path(config).read_text(), overrides, HOB_N, HOB_SEGMENTS, code))
+        key = hashlib.sha1(key.encode()).hexdigest()
         path = cache / f"{key[:16]}.stl"
         if not path.exists():
             design = resolve(load_params(config, overrides))
-            hob.to_trimesh(hob.hobbed_worm(design, HOB_N, segments=128)).export(path)
+            hob.to_trimesh(hob.hobbed_worm(design, HOB_N, segments=HOB_SEGMENTS)).export(path)
         return path
 
     return make
