@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 from .envelope import Envelope
 from .errors import DesignError
-from .params import DriveParams
+from .params import DriveParams, format_value
 
 
 @dataclass(frozen=True)
@@ -92,10 +92,32 @@ def _rule(params: DriveParams, name: str, value: float) -> float:
     return value if given is None else given
 
 
-def _fail(params: DriveParams, name: str, message: str) -> None:
-    value = getattr(params, name)
-    shown = f"{value:g} mm" if isinstance(value, float) else str(value)
-    raise DesignError(f"{name} {shown} {message}", name)
+# resolved value of each rule-derived key, for messages about a key the user left unset
+_RESOLVED = {
+    "worm_reference_radius": lambda d: d.reference_radius,
+    "worm_tip_radius": lambda d: d.tip_radius,
+    "worm_root_radius": lambda d: d.root_radius,
+    "root_clearance": lambda d: d.u_min - d.root_radius,
+    "tip_clearance": lambda d: d.u_max - d.tip_radius,
+    "roller_u_min": lambda d: d.u_min,
+    "roller_u_max": lambda d: d.u_max,
+    "worm_length": lambda d: d.worm_length,
+    "split_gap": lambda d: d.split_gap,
+    "wheel_bore_diameter": lambda d: d.wheel_bore_diameter,
+    "pin_diameter": lambda d: d.pin_diameter,
+}
+
+
+def describe_value(design: "Design", name: str) -> str:
+    """The value of key ``name`` with its unit; ``(rule)`` marks a value the rules derived."""
+    value = getattr(design.params, name)
+    if value is None and name in _RESOLVED:
+        return f"{format_value(name, float(_RESOLVED[name](design)))} (rule)"
+    return format_value(name, value)
+
+
+def _fail(design: "Design", name: str, message: str) -> None:
+    raise DesignError(f"{name} {describe_value(design, name)} {message}", name)
 
 
 def resolve(params: DriveParams) -> Design:
@@ -144,7 +166,7 @@ def resolve(params: DriveParams) -> Design:
                 f"({longest:.1f} mm): the ends carry plain blank",))
     section = (design.worm_length - design.split_gap) / 2
     if design.layout == "split" and section < design.axial_pitch:
-        _fail(p, "split_gap", f"leaves split sections of {section:.2f} mm on a "
+        _fail(design, "split_gap", f"leaves split sections of {section:.2f} mm on a "
                               f"{design.worm_length:.2f} mm worm: each section needs at least "
                               f"one axial pitch ({design.axial_pitch:.2f} mm)")
     return design
@@ -155,18 +177,18 @@ def _check_proportions(d: Design) -> None:
     p = d.params
     which = lambda key, alt: key if key in p.explicit_keys else alt  # noqa: E731
     if d.z1 >= d.z2:
-        _fail(p, "worm_starts", f"must be smaller than roller_count {d.z2}")
+        _fail(d, "worm_starts", f"must be smaller than roller_count {d.z2}")
     if d.R >= d.a / 2:
-        _fail(p, "roller_radius", f"must be below half the centre distance ({d.a / 2:g} mm)")
+        _fail(d, "roller_radius", f"must be below half the centre distance ({d.a / 2:g} mm)")
     gap = d.roller_chord_pitch - 2 * d.R
     if gap < d.min_roller_gap:
-        _fail(p, "roller_radius", f"with roller_count {d.z2} makes neighbouring rollers collide "
+        _fail(d, "roller_radius", f"with roller_count {d.z2} makes neighbouring rollers collide "
                                   f"on the wheel: roller pitch "
                        f"{d.roller_chord_pitch:.2f} mm needs 2R + gap = {2 * d.R:.2f} + "
                        f"{d.min_roller_gap:.2f} mm <= pitch")
     land = d.axial_pitch - 2 * d.R
     if land < d.min_thread_land:
-        _fail(p, "roller_radius", f"with roller_count {d.z2} leaves no thread land: pitch {d.axial_pitch:.2f} mm needs 2R + land = "
+        _fail(d, "roller_radius", f"with roller_count {d.z2} leaves no thread land: pitch {d.axial_pitch:.2f} mm needs 2R + land = "
               f"{2 * d.R:.2f} + {d.min_thread_land:.2f} mm < pitch")
     if not d.root_radius < d.reference_radius < d.tip_radius:
         name = which("worm_root_radius", which("worm_tip_radius", "worm_reference_radius"))
@@ -174,26 +196,26 @@ def _check_proportions(d: Design) -> None:
             f"{name}: radii must satisfy root {d.root_radius:g} < reference "
             f"{d.reference_radius:g} < tip {d.tip_radius:g} mm", name)
     if d.tip_radius >= d.a - d.R:
-        _fail(p, which("worm_tip_radius", "throat_coefficient"),
+        _fail(d, which("worm_tip_radius", "throat_coefficient"),
               f"gives a worm tip radius {d.tip_radius:g} mm that reaches the roller circle: "
               f"needs tip < a - R = {d.a - d.R:g} mm")
     if d.u_min <= d.root_radius:
         name = which("roller_u_min", "root_clearance")
-        _fail(p, name, f"puts the roller end at u = {d.u_min:g} mm, inside the worm root "
+        _fail(d, name, f"puts the roller end at u = {d.u_min:g} mm, inside the worm root "
                        f"radius {d.root_radius:g} mm")
     if d.u_max <= d.tip_radius:
         name = which("roller_u_max", "tip_clearance")
-        _fail(p, name, f"puts the wheel face at u = {d.u_max:g} mm, inside the worm tip "
+        _fail(d, name, f"puts the wheel face at u = {d.u_max:g} mm, inside the worm tip "
                        f"radius {d.tip_radius:g} mm")
     if p.worm_bore_diameter / 2 > 0.8 * d.root_radius:
-        _fail(p, "worm_bore_diameter", f"leaves too thin a wall: bore radius must be <= 0.8 x "
+        _fail(d, "worm_bore_diameter", f"leaves too thin a wall: bore radius must be <= 0.8 x "
                                        f"root radius ({0.8 * d.root_radius:.2f} mm)")
     inner = d.a - d.R - d.pin_diameter
     if d.wheel_bore_diameter / 2 >= inner:
-        _fail(p, "wheel_bore_diameter", f"cuts into the roller circle: needs bore radius < "
+        _fail(d, "wheel_bore_diameter", f"cuts into the roller circle: needs bore radius < "
                                         f"a - R - pin diameter = {inner:.2f} mm")
     if d.pin_diameter >= 2 * d.R:
-        _fail(p, "pin_diameter", f"must be smaller than the roller diameter {2 * d.R:g} mm")
+        _fail(d, "pin_diameter", f"must be smaller than the roller diameter {2 * d.R:g} mm")
 
 
 def describe(design: Design) -> dict:

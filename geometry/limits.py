@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from .design import Design
+from .design import Design, describe_value
 from .envelope import FLANKS
 from .errors import DesignError
 from .mesh import reach_angle, working_zone
@@ -202,8 +202,8 @@ def violations(design: Design):
                               f"first-kind limit line)", "undercut"))
     z_mid, land = tip_land_profile(design)
     for z, w in zip(z_mid[land < design.min_thread_land], land[land < design.min_thread_land]):
-        found.append((abs(float(z)), f"the thread at the tip is {w:.2f} mm wide at z1 = {z:.2f} mm, "
-                                     f"below min_thread_land {design.min_thread_land:.2f} mm "
+        found.append((abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at z1 = {z:.2f} mm, "
+                                     f"below min_thread_land {design.min_thread_land:.3f} mm "
                                      "(pointed thread)", "land"))
     found.sort()
     return found, zone
@@ -239,8 +239,8 @@ def longest_valid_length(design: Design, found=None) -> float:
     if 2 * half < design.axial_pitch:
         _, reason, kind = found[0]
         name = _culprit(design, kind)
-        value = getattr(design.params, name)
-        raise DesignError(f"{name} {value:g} gives no usable worm: {reason}", name)
+        raise DesignError(f"{name} {describe_value(design, name)} gives no usable worm: {reason}",
+                          name)
     return 2 * half
 
 
@@ -263,4 +263,4 @@ def check_working_zone(design: Design, found=None) -> None:
             raise DesignError(f"worm_length {design.worm_length:g} mm is too long: {reason}; "
                               f"the longest valid worm is {longest:.1f} mm", "worm_length")
         name = _culprit(design, kind)
-        raise DesignError(f"{name} {getattr(design.params, name):g}: {reason}", name)
+        raise DesignError(f"{name} {describe_value(design, name)}: {reason}", name)

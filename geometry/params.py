@@ -214,6 +214,13 @@ def load_params(path: str | Path | None, overrides: Sequence[str] = ()) -> Drive
     return params_from_mapping(values)
 
 
+def format_value(name: str, value: Any) -> str:
+    """``value`` of parameter ``name`` with its unit, for error messages (``"7 mm"``)."""
+    unit = _FIELDS[name].metadata["unit"] if name in _FIELDS else ""
+    shown = f"{value:.4g}" if isinstance(value, float) else str(value)
+    return f"{shown} {unit}" if unit else shown
+
+
 def describe_parameters() -> list[dict[str, Any]]:
     """Table of every key with unit, range and meaning (for docs and ``--help``)."""
     rows = []
