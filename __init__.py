@@ -9,30 +9,8 @@ The geometry layer (pure numpy) is imported eagerly; CAD and checks load on firs
     rollerworm.describe(design)["rollers_in_mesh"]
 """
 
-from __future__ import annotations
-
-import importlib
-
-from .geometry.design import Design, describe, resolve
-from .geometry.envelope import Envelope
-from .geometry.errors import DesignError
-from .geometry.params import DriveParams, load_params, params_from_mapping
-
-__version__ = "0.1.0"
-
-# public name -> module that defines it (imported on first access)
-_LAZY = {
-    "build": "rollerworm.cad.model",
-    "DriveModel": "rollerworm.cad.model",
-    "check": "rollerworm.export.check",
-    "CheckResult": "rollerworm.export.check",
-}
-
-__all__ = ["Design", "DesignError", "DriveParams", "Envelope", "describe", "load_params",
-           "params_from_mapping", "resolve", *_LAZY]
-
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'rollerworm' has no attribute {name!r}")
+# The repository root is the package itself; a test runner collecting the checkout may import
+# this file by path under another name. Only the real package loads the API.
+if __name__ == "rollerworm":
+    from .api import *  # noqa: F401,F403
+    from .api import __all__, __getattr__, __version__  # noqa: F401
