@@ -7,35 +7,49 @@ measures shapes. Lengths in mm.
 from __future__ import annotations
 
 import numpy as np
+from OCP.Approx import Approx_IsoParametric
 from OCP.BRep import BRep_Tool
 from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
-from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakePolygon,
-                                BRepBuilderAPI_MakeSolid, BRepBuilderAPI_Sewing)
+from OCP.BRepBuilderAPI import (
+    BRepBuilderAPI_MakeFace,
+    BRepBuilderAPI_MakePolygon,
+    BRepBuilderAPI_MakeSolid,
+    BRepBuilderAPI_Sewing,
+)
 from OCP.BRepGProp import BRepGProp
 from OCP.BRepLib import BRepLib
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
-from OCP.GeomAbs import GeomAbs_C2
 from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
-from OCP.GProp import GProp_GProps
 from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt
+from OCP.GProp import GProp_GProps
 from OCP.TColgp import TColgp_Array2OfPnt
-from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE, TopAbs_SHELL, TopAbs_SOLID, TopAbs_VERTEX
+from OCP.TopAbs import (
+    TopAbs_EDGE,
+    TopAbs_FACE,
+    TopAbs_SHELL,
+    TopAbs_SOLID,
+    TopAbs_VERTEX,
+)
 from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Shape
 from OCP.TopTools import TopTools_ListOfShape
 
 from ..geometry.errors import DesignError
 
-FIT_TOLERANCE = 1e-5  # mm, B-spline approximation tolerance of a grid
 SEW_TOLERANCE = 1e-4  # mm, neighbouring faces share grid lines, so their edges agree this well
 
 
-def bspline_face(grid: np.ndarray, tol: float = FIT_TOLERANCE):
-    """Fit a B-spline surface through a point grid and bound a face by its natural limits.
+def bspline_face(grid: np.ndarray):
+    """Interpolate a point grid with a bicubic B-spline surface; a face bounded by its limits.
+
+    The parameters are uniform (iso-parametric) in both directions, so two faces built from
+    grids that share a boundary row (same points, same count) get the SAME boundary curve --
+    the cubic spline through those points -- and sew without gaps. (A tolerance-driven
+    approximation picks its own parameters and knots per face, and fails to follow grids
+    whose rows turn sharply, such as the groove bottom.)
 
     Args:
         grid: Points (n_u, n_v, 3), mm, n_u and n_v >= 2; rows and columns are iso-lines.
-        tol: 3D approximation tolerance, mm.
 
     Returns:
         ``TopoDS_Face`` whose four edges are the surface's boundary iso-curves.
@@ -45,7 +59,8 @@ def bspline_face(grid: np.ndarray, tol: float = FIT_TOLERANCE):
     for i in range(n_u):
         for j in range(n_v):
             arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, grid[i, j])))
-    fit = GeomAPI_PointsToBSplineSurface(arr, 3, 8, GeomAbs_C2, tol)
+    fit = GeomAPI_PointsToBSplineSurface()
+    fit.Interpolate(arr, Approx_IsoParametric)
     if not fit.IsDone():
         raise RuntimeError("B-spline surface fit failed")
     return BRepBuilderAPI_MakeFace(fit.Surface(), 1e-7).Face()
@@ -131,6 +146,13 @@ def volume(shape) -> float:
     """Volume of a solid or compound, mm^3."""
     props = GProp_GProps()
     BRepGProp.VolumeProperties_s(shape, props)
+    return props.Mass()
+
+
+def area(shape) -> float:
+    """Surface area of a shape, mm^2."""
+    props = GProp_GProps()
+    BRepGProp.SurfaceProperties_s(shape, props)
     return props.Mass()
 
 

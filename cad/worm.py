@@ -5,10 +5,14 @@ Frame: the worm frame ``S1`` of eq. (22) at ``phi1 = 0`` -- worm axis ``z``, wor
 
 Construction (model-notes section 5): each start's groove is ONE closed shell, the volume
 swept by a roller lengthened below its free end. Its faces are split into bands of at most
-half a worm turn in ``phi1``: flank A, flank B, bottom and top per band, plus two end caps.
-Neighbouring faces are fitted from the same boundary grid line, so sewing closes the shell
-with no free edge. The grooves of all starts are then removed from the blank in one Boolean
-cut (fresh arguments). Rules, relative to the roller radius R:
+half a worm turn in ``phi1``: flank A, flank B, bottom and top per band, plus two end caps;
+the bottom and the caps are split into five faces along the profile rows of its pieces (rim
+arc, rounded kink, chord, rounded kink, rim arc), so that no face has a curvature ridge
+running diagonally across it (such faces tessellate into ~10^5 triangles each).
+Neighbouring faces interpolate the same boundary grid line with uniform parameters, so their
+edges coincide and sewing closes the shell with no free edge. The grooves of all starts are
+then removed from the blank in one Boolean cut (fresh arguments). Rules, relative to the
+roller radius R:
 
 * groove top at ``u_top = tip + 0.05 R``: every point of it lies outside the tip cylinder
   (a point at roller coordinate u is at least u from the worm axis);
@@ -17,9 +21,11 @@ cut (fresh arguments). Rules, relative to the roller radius R:
   rim arc from flank A, the chord ``x_n = 0`` of the end disk (it sweeps the cylinder
   ``rho = u_end``, the smallest groove radius) and the rim arc to flank B; beyond
   ``phi2 = acos(1 - R/a)`` the half rim circle. The 0.04 R margin below the physical end
-  covers the rounding of the profile's kinks by the surface fit. ``u_end`` is raised
-  smoothly where the lengthened flank would reach its first-kind limit line (kept 0.05 R
-  above it), which only happens where the roller end is outside the blank;
+  covers the rounding of the profile's kinks (over 0.2 R of arc, inside the end disk) and
+  the bicubic interpolation between grid rows. ``u_end`` is raised smoothly where the
+  lengthened flank would reach its first-kind limit line (kept 0.01 R above it; only
+  flank A near the worm ends), which exceeds ``u_min`` only where the roller end is outside
+  the blank (checked against the roller bodies in the tests);
 * wheel angles covered: every ``phi2`` at which the roller can touch the blank of the
   section, i.e. ``|phi2| <= reach_angle`` and the roller axially within R of the section;
 * split layout: section A (``z < -gap/2``) keeps flank A exact and moves flank B by
@@ -31,25 +37,27 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.errors import DesignError
-from ..geometry.groove_bottom import bottom_profiles
+from ..geometry.groove_bottom import bottom_profiles, piece_rows
 from ..geometry.limits import limit_line
 from ..geometry.mesh import reach_angle
 from . import surfaces as sf
 
 END_MARGIN = 0.04      # x R: virtual roller end below the physical one (covers the fit)
 TOP_ABOVE_TIP = 0.05    # x R: groove top above the tip radius
-FOLD_MARGIN = 0.05      # x R: lengthened flank kept above its first-kind limit line
+FOLD_MARGIN = 0.01      # x R: lengthened flank kept above its first-kind limit line
 ANGLE_MARGIN = math.radians(0.5)  # groove continued beyond the last touching wheel angle
 BAND_ANGLE = math.pi    # largest phi1 span of one face: half a worm turn
 N_U, N_PHI = 15, 25     # grid rows along u, grid columns per band (fit < 1 um, see tests)
 N_S = 5                 # grid rows across the ruled top face
-N_B = 25                # grid rows across the bottom profile (flank A to flank B)
+N_B = 33                # grid rows across the bottom profile (flank A to flank B)
+ROUND = 0.2             # x R: arc length over which the profile's kinks are rounded
 
 
 @dataclass(frozen=True)
@@ -59,7 +67,8 @@ class Groove:
     Attributes:
         phi1: Worm angles of the band columns, rad, one array (m,) per band.
         flanks: Per band, ``{"A": (N_U, m, 3), "B": ..., "bottom": (N_B, m, 3)}``: flank
-            grids (relief applied) and the bottom grid from flank A's to flank B's first row.
+            grids (relief applied) and the bottom grid from flank A's to flank B's first row;
+            ``"bottom_rows"``: first/last row of each bottom face (all rows for one face).
         offsets: Flank -> normal offset applied to it, mm (0 for an exact flank).
     """
 
@@ -120,7 +129,7 @@ def _u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
     floor = np.full(phi2.shape, design.u_min - END_MARGIN * R)
     for flank in FLANKS:
         lim = np.nan_to_num(limit_line(design, phi2, flank, n_u=801), nan=0.0)
-        floor = _smooth_max(floor, lim + FOLD_MARGIN * R, 0.04 * R)
+        floor = _smooth_max(floor, lim + FOLD_MARGIN * R, 0.01 * R)
     top = design.tip_radius + TOP_ABOVE_TIP * R
     if np.any(floor >= top - 0.1 * R):
         raise DesignError("roller_u_min leaves no groove depth: the flank is undercut up to "
@@ -145,9 +154,16 @@ def sample_groove(design: Design, offsets: dict, z_range: tuple[float, float]) -
     lo, hi = p2_lo / env.i21, p2_hi / env.i21
     n_bands = max(1, math.ceil((hi - lo) / BAND_ANGLE - 1e-9))
     edges = np.linspace(lo, hi, n_bands + 1)
+    cols = [np.linspace(edges[k], edges[k + 1], N_PHI) for k in range(n_bands)]
+    # the bottom profiles of all columns in one call: their row alignment is groove-wide,
+    # so the columns that neighbouring bands share come out identical
+    phi_all = np.concatenate([cols[0]] + [c[1:] for c in cols[1:]])
+    u_all = _u_rows(design, env.i21 * phi_all)[0]
+    bottom_all, aligned = bottom_profiles(env, u_all, env.i21 * phi_all, N_B, offsets,
+                                          ROUND * design.R, with_alignment=True)
+    bottom_all = env.to_worm(bottom_all, phi_all[None, :], env.i21 * phi_all[None, :])
     phis, bands = [], []
-    for k in range(n_bands):
-        phi1 = np.linspace(edges[k], edges[k + 1], N_PHI)
+    for k, phi1 in enumerate(cols):
         u = _u_rows(design, env.i21 * phi1)
         grids = {}
         for flank in FLANKS:
@@ -155,10 +171,11 @@ def sample_groove(design: Design, offsets: dict, z_range: tuple[float, float]) -
             if offsets.get(flank, 0.0):
                 pts = pts + offsets[flank] * env.flank_normals(u, phi1[None, :], flank)
             grids[flank] = pts
-        bottom = env.to_worm(bottom_profiles(env, u[0], env.i21 * phi1, N_B, offsets),
-                             phi1[None, :], env.i21 * phi1[None, :])
+        j0 = k * (N_PHI - 1)
+        bottom = bottom_all[:, j0:j0 + N_PHI].copy()
         bottom[0], bottom[-1] = grids["A"][0], grids["B"][0]  # the shared edges, exactly
         grids["bottom"] = bottom
+        grids["bottom_rows"] = piece_rows(N_B) if aligned else [0, N_B - 1]
         phis.append(phi1)
         bands.append(grids)
     return Groove(tuple(phis), tuple(bands), dict(offsets))
@@ -173,17 +190,21 @@ def _cap_grid(a_col: np.ndarray, b_col: np.ndarray, bottom_col: np.ndarray) -> n
 
 
 def groove_faces(groove: Groove) -> list:
-    """B-spline faces of the closed groove shell: 4 per band and two end caps."""
+    """B-spline faces of the closed groove shell: flanks, top and bottom pieces per band, caps."""
     faces = []
     for band in groove.flanks:
         a, b = band["A"], band["B"]
-        faces += [sf.bspline_face(a), sf.bspline_face(b), sf.bspline_face(band["bottom"]),
+        rows = band["bottom_rows"]
+        faces += [sf.bspline_face(a), sf.bspline_face(b),
                   sf.bspline_face(sf.ruled_grid(a[-1], b[-1], N_S))]
+        # one bottom face per profile piece (rim, rounded kink, chord, ...): a face whose
+        # curvature peaks run along its iso-lines tessellates into few triangles
+        faces += [sf.bspline_face(band["bottom"][r0:r1 + 1]) for r0, r1 in pairwise(rows)]
     first, last = groove.flanks[0], groove.flanks[-1]
-    faces.append(sf.bspline_face(_cap_grid(first["A"][:, 0], first["B"][:, 0],
-                                           first["bottom"][:, 0])))
-    faces.append(sf.bspline_face(_cap_grid(last["A"][:, -1], last["B"][:, -1],
-                                           last["bottom"][:, -1])))
+    for band, j in ((first, 0), (last, -1)):
+        cap = _cap_grid(band["A"][:, j], band["B"][:, j], band["bottom"][:, j])
+        rows = band["bottom_rows"]  # split like the bottom, so the cap edges match its faces
+        faces += [sf.bspline_face(cap[r0:r1 + 1]) for r0, r1 in pairwise(rows)]
     return faces
 
 

@@ -74,7 +74,15 @@ def test_groove_reaches_below_the_roller_end_and_above_the_tip(sample):
     assert v[:, 2].max() - v[:, 2].min() == pytest.approx(design.worm_length, abs=1e-6)
 
 
+def _boundary_samples(shape, n=300, seed=3):
+    """``n`` random tessellation nodes of ``shape`` (they lie on its faces)."""
+    v, _ = checks.tessellate(shape, 0.05, 0.5)
+    return v[np.random.default_rng(seed).choice(len(v), min(n, len(v)), replace=False)]
+
+
 def test_left_hand_worm_is_the_mirror_of_the_right_hand_worm():
+    # Compared point-wise both ways instead of by a Boolean cut: the cut of two coincident
+    # B-reps whose faces run opposite ways (a mirror) is not robust in OCCT.
     from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
     from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt, gp_Trsf
 
@@ -84,8 +92,12 @@ def test_left_hand_worm_is_the_mirror_of_the_right_hand_worm():
     mirror.SetMirror(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)))
     mirrored = BRepBuilderAPI_Transform(right, mirror, True).Shape()
     assert sf.volume(left) == pytest.approx(sf.volume(right), rel=1e-6)
-    common = sf.boolean("cut", [mirrored], [left])
-    assert sf.volume(common) < 1e-4 * sf.volume(right)
+    assert sf.area(left) == pytest.approx(sf.area(mirrored), rel=1e-6)
+    # every sampled boundary point of each lies on the other's boundary: almost all nodes
+    # agree to ~1e-9 mm, isolated nodes by up to ~1.3e-3 mm (not yet explained: edge nodes
+    # or a local foot of the projection); a wrong hand is off by mm
+    assert checks.distances_to_faces(mirrored, _boundary_samples(left)).max() < 0.01
+    assert checks.distances_to_faces(left, _boundary_samples(mirrored)).max() < 0.01
 
 
 def test_two_start_worm_is_symmetric_under_half_turn():
@@ -118,8 +130,12 @@ def test_split_sections_relieve_the_passive_flank():
         assert checks.distances_to_faces(shape, moved).max() <= 1e-3
 
 
-def _roller_interference(design, worm_shape, shrink=0.01, positions=12):
-    """Largest volume (mm^3) shared by the worm and any (shrunk) roller body in mesh."""
+def _roller_overlaps(design, worm_shape, shrink=0.01, positions=12):
+    """Volume (mm^3) shared by the worm and each (shrunk) roller body, per roller position.
+
+    Returns a list of (phi2 in degrees, overlap) over ``positions`` worm angles in one pitch
+    and every roller of the wheel, i.e. wheel angles spaced 360 / (Z2 positions) deg.
+    """
     import manifold3d as mf
     import trimesh
 
@@ -130,17 +146,29 @@ def _roller_interference(design, worm_shape, shrink=0.01, positions=12):
                                     sections=256)
     cyl.apply_translation([0, 0, (design.u_max + design.u_min) / 2])
     faces = cyl.faces if design.hand > 0 else cyl.faces[:, ::-1]
-    worst = 0.0
+    out = []
     for phi1 in np.linspace(0, 2 * np.pi / design.z1, positions, endpoint=False):
         for j in range(design.z2):
-            vv = env.to_worm(cyl.vertices, phi1, env.wheel_angle(phi1, j, design.z2))
+            phi2 = env.wheel_angle(phi1, j, design.z2)
+            vv = env.to_worm(cyl.vertices, phi1, phi2)
             roller = mf.Manifold(mf.Mesh(vv.astype(np.float32), faces.astype(np.uint32)))
-            worst = max(worst, (worm ^ roller).volume())
-    return worst
+            out.append((math.degrees(phi2), (worm ^ roller).volume()))
+    return out
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: the roller's swept end disk is not "
-                   "contained in the groove pocket at |phi2| > ~18 deg (see report)")
-def test_rollers_do_not_penetrate_the_worm():
-    design, model = built("paper-a75-z20")
-    assert _roller_interference(design, model.worm_solid.shape) < 1e-3
+@pytest.mark.parametrize("name", ["paper-a75-z20", "a110-z30-r9", "split"])
+def test_rollers_do_not_penetrate_the_worm(name):
+    # the groove is the swept volume of the whole roller body, free end included
+    design, model = built(name)
+    overlaps = _roller_overlaps(design, model.worm_solid.shape)
+    worst = max(overlaps, key=lambda x: x[1])
+    assert worst[1] < 1e-3, f"roller at phi2 = {worst[0]:.1f} deg overlaps {worst[1]:.4g} mm^3"
+
+
+def test_groove_bottom_radius_is_the_virtual_roller_end(sample):
+    # the chord of the end disk sweeps the cylinder rho = u_end: the smallest groove radius
+    from rollerworm.cad.worm import END_MARGIN
+
+    _, design, model = sample
+    assert model.worm_solid.bottom_min_radius == pytest.approx(
+        design.u_min - END_MARGIN * design.R, abs=1e-6)

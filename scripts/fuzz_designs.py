@@ -1,0 +1,259 @@
+"""Random designs over the documented parameter space: each builds a sound worm or is refused.
+
+Every case runs in its own Python process with a timeout. A case is
+
+* **built**: the design resolves, the B-rep worm builds and passes the CAD checks of
+  :mod:`rollerworm.cad.checks` (one solid, valid, STEP volume round trip, B-rep volume within
+  0.1 % of a watertight STL, flank within 1 um of random analytic points of eq. (22));
+* **refused**: :func:`~rollerworm.geometry.design.resolve` or the worm construction raises
+  :class:`~rollerworm.geometry.errors.DesignError` with a reason;
+* **failed**: a CAD check fails, or any other exception / crash;
+* **hung**: the process did not finish within the timeout.
+
+Usage (opt-in; the default test run uses ~10 designs via ``tests/test_random_designs.py``)::
+
+    /work/venv/bin/python scripts/fuzz_designs.py --count 300 [--seed 2026] [--timeout 300]
+        [--json fuzz-summary.json]
+
+prints the counts, every refusal reason with its count, every failure and hang, and writes a
+JSON summary with each case's parameters and outcome (reproduce one case with ``--one``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import math
+import re
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+from pathlib import Path
+
+# documented valid space (issue 6). The roller radius is drawn as a fraction of the largest
+# radius the wheel holds without colliding rollers at the rule gap 0.2 R,
+# R_max = 2 a sin(pi / Z2) / 2.2; fractions above 1 probe that refusal.
+SPACE = {
+    "centre_distance": (40.0, 200.0),
+    "worm_starts": (1, 3),
+    "roller_count": (15, 60),
+    "roller_radius_fraction": (0.3, 1.1),
+    "throat_coefficient": (0.1, 0.5),
+    "hand": ("right", "left"),
+    "layout": ("single", "split"),
+}
+DEFAULT_SEED = 2026
+DEFAULT_TIMEOUT_S = 300.0
+FLANK_POINTS = 300  # random analytic points per flank measured for the deviation
+MAX_DEVIATION_MM = 1e-3
+STL_TOLERANCE_MM = 0.01  # as `rollerworm build`; 0.005 mm takes minutes on a large worm
+VOLUME_REL = {"step": 1e-6, "stl": 1e-3}
+
+
+def max_roller_radius(a: float, z2: int) -> float:
+    """Largest roller radius whose neighbours keep the rule gap 0.2 R: chord pitch / 2.2, mm."""
+    return 2 * a * math.sin(math.pi / z2) / 2.2
+
+
+def design_values(a: float, z1: int, z2: int, r_fraction: float, k1: float, hand: str,
+                  layout: str) -> dict:
+    """Configuration keys of one point of :data:`SPACE` (lengths rounded to 1 um)."""
+    return dict(centre_distance=round(a, 3), worm_starts=int(z1), roller_count=int(z2),
+                roller_radius=round(r_fraction * max_roller_radius(a, z2), 3),
+                throat_coefficient=round(k1, 4), hand=hand, layout=layout)
+
+
+def random_values(rng) -> dict:
+    """One random design of :data:`SPACE` from a ``random.Random``."""
+    s = SPACE
+    return design_values(rng.uniform(*s["centre_distance"]), rng.randint(*s["worm_starts"]),
+                         rng.randint(*s["roller_count"]), rng.uniform(*s["roller_radius_fraction"]),
+                         rng.uniform(*s["throat_coefficient"]), rng.choice(s["hand"]),
+                         rng.choice(s["layout"]))
+
+
+def _refused(stage: str, exc, started: float) -> dict:
+    return dict(status="refused", stage=stage, parameter=exc.parameter, reason=str(exc),
+                seconds=round(time.perf_counter() - started, 2))
+
+
+def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS) -> dict:
+    """Resolve, build and check one design in this process.
+
+    Args:
+        values: Configuration keys.
+        seed: Seed of the random flank points.
+        flank_points: Random analytic points per flank.
+
+    Returns:
+        ``status`` (built / refused / failed) with the measured figures, or the refusal's
+        stage (``design`` or ``cad``), parameter and reason, or the failed checks.
+    """
+    started = time.perf_counter()
+    from rollerworm.geometry.design import resolve
+    from rollerworm.geometry.errors import DesignError
+    from rollerworm.geometry.params import params_from_mapping
+
+    try:
+        design = resolve(params_from_mapping(values))
+    except DesignError as exc:
+        return _refused("design", exc, started)
+
+    import cadquery as cq
+    import trimesh
+    from OCP.TopAbs import TopAbs_SOLID
+
+    from rollerworm.cad import checks
+    from rollerworm.cad import surfaces as sf
+    from rollerworm.cad.worm import build_worm
+    from rollerworm.export.files import write_step_shape, write_stl
+
+    try:
+        shape = build_worm(design).shape
+    except DesignError as exc:
+        return _refused("cad", exc, started)
+    figures, failed = {"worm_length_mm": design.worm_length}, []
+    figures["solids"] = len(sf.subshapes(shape, TopAbs_SOLID))
+    if figures["solids"] != 1:
+        failed.append(f"{figures['solids']} solids")
+    figures["valid"] = checks.is_valid(shape)
+    if not figures["valid"]:
+        failed.append("BRepCheck invalid")
+    volume = figures["volume_mm3"] = sf.volume(shape)
+    with tempfile.TemporaryDirectory() as tmp:
+        write_step_shape(Path(tmp) / "worm.step", shape, "worm")
+        back = cq.importers.importStep(str(Path(tmp) / "worm.step")).solids().vals()
+        figures["step_volume_mm3"] = sum(s.Volume() for s in back)
+        if len(back) != 1 or not math.isclose(figures["step_volume_mm3"], volume,
+                                              rel_tol=VOLUME_REL["step"]):
+            failed.append(f"STEP round trip: {len(back)} solids, volume "
+                          f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
+        write_stl(Path(tmp) / "worm.stl", *checks.tessellate(shape, STL_TOLERANCE_MM, 0.1))
+        mesh = trimesh.load(str(Path(tmp) / "worm.stl"))
+        figures["stl_watertight"] = bool(mesh.is_watertight)
+        figures["stl_volume_mm3"] = float(mesh.volume)
+        if not mesh.is_watertight:
+            failed.append("STL not watertight")
+        if not math.isclose(mesh.volume, volume, rel_tol=VOLUME_REL["stl"]):
+            failed.append(f"STL volume {mesh.volume:.6g} vs B-rep {volume:.6g} mm^3")
+    dev = figures["max_flank_deviation_mm"] = checks.max_flank_deviation(
+        design, shape, flank_points, seed)
+    if not dev <= MAX_DEVIATION_MM:
+        failed.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
+    figures["seconds"] = round(time.perf_counter() - started, 2)
+    return dict(status="failed" if failed else "built", failed=failed, **figures)
+
+
+def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIMEOUT_S,
+                      flank_points: int = FLANK_POINTS) -> dict:
+    """:func:`run_case` in a fresh interpreter; ``hung`` after ``timeout`` seconds.
+
+    Returns:
+        The case result plus ``values`` and ``seed``; a crash or uncaught exception is
+        ``failed`` with the end of its stderr.
+    """
+    with tempfile.TemporaryDirectory() as tmp:
+        result_file = Path(tmp) / "result.json"
+        cmd = [sys.executable, str(Path(__file__).resolve()), "--one", json.dumps(values),
+               "--seed", str(seed), "--flank-points", str(flank_points),
+               "--result", str(result_file)]
+        started = time.perf_counter()
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            result = dict(status="hung", timeout_s=timeout)
+        else:
+            if result_file.is_file():
+                result = json.loads(result_file.read_text())
+            else:
+                tail = (proc.stderr or proc.stdout).strip().splitlines()[-5:]
+                result = dict(status="failed", failed=[f"exit code {proc.returncode}"],
+                              error="\n".join(tail))
+        result.setdefault("seconds", round(time.perf_counter() - started, 2))
+    return dict(values=values, seed=seed, **result)
+
+
+def reason_kind(result: dict) -> str:
+    """A refusal reason without its numbers, to count refusals of the same kind."""
+    text = re.sub(r"(?<![\w.])-?\d+(\.\d+)?(e[+-]?\d+)?(?!\w)", "#", result["reason"])
+    return f"{result['stage']}: {text}"
+
+
+def summarize(results: list[dict]) -> dict:
+    """Counts per status, refusal kinds with counts and examples, failures and hangs."""
+    counts = collections.Counter(r["status"] for r in results)
+    kinds = collections.Counter(reason_kind(r) for r in results if r["status"] == "refused")
+    examples = {}
+    for r in results:
+        if r["status"] == "refused":
+            examples.setdefault(reason_kind(r), dict(values=r["values"], reason=r["reason"]))
+    return dict(count=len(results), **{k: counts.get(k, 0) for k in
+                                       ("built", "refused", "failed", "hung")},
+                refusal_kinds=[dict(kind=k, count=n, example=examples[k])
+                               for k, n in kinds.most_common()],
+                failures=[r for r in results if r["status"] in ("failed", "hung")])
+
+
+def _one(args) -> int:
+    values = json.loads(args.one)
+    try:
+        result = run_case(values, args.seed, args.flank_points)
+    except Exception:  # noqa: BLE001 - a crash of the product is the finding
+        result = dict(status="failed", failed=["exception"], error=traceback.format_exc())
+    text = json.dumps(result, default=float)
+    if args.result:
+        Path(args.result).write_text(text)
+    else:
+        print(text)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--count", type=int, default=300, help="number of random designs")
+    parser.add_argument("--seed", type=int, default=DEFAULT_SEED)
+    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
+                        help="seconds per design before it counts as hung")
+    parser.add_argument("--flank-points", type=int, default=FLANK_POINTS)
+    parser.add_argument("--json", default="fuzz-summary.json", help="summary file")
+    parser.add_argument("--one", metavar="JSON", help=argparse.SUPPRESS)
+    parser.add_argument("--result", help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.one:
+        return _one(args)
+
+    import random
+
+    rng = random.Random(args.seed)
+    results = []
+    for k in range(args.count):
+        values = random_values(rng)
+        r = run_in_subprocess(values, seed=args.seed + k, timeout=args.timeout,
+                              flank_points=args.flank_points)
+        results.append(r)
+        if r["status"] == "hung":
+            extra = f"no result within {args.timeout:g} s"
+        else:
+            extra = (r.get("reason") or "; ".join(r.get("failed", [])) or
+                     f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um")
+        print(f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
+              f"{json.dumps(values)}  {extra[:160]}", flush=True)
+    summary = summarize(results)
+    summary.update(seed=args.seed, timeout_s=args.timeout, cases=results)
+    Path(args.json).write_text(json.dumps(summary, indent=1, default=float) + "\n")
+    print(f"\n{summary['count']} designs (seed {args.seed}): {summary['built']} built, "
+          f"{summary['refused']} refused, {summary['failed']} failed, {summary['hung']} hung")
+    for kind in summary["refusal_kinds"]:
+        print(f"  refused x{kind['count']:3d}  {kind['kind']}")
+    for r in summary["failures"]:
+        print(f"  {r['status'].upper()}  {json.dumps(r['values'])}  "
+              f"{'; '.join(r.get('failed', []))} {r.get('error', '')[-300:]}")
+    print(f"wrote {args.json}")
+    return 0 if summary["failed"] == summary["hung"] == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

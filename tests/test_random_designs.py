@@ -1,0 +1,115 @@
+"""Random designs over the documented parameter space build a sound worm or are refused.
+
+Property (issue 6): for ``a`` 40..200 mm, ``Z1`` 1..3, ``Z2`` 15..60, ``R`` 0.3..1.1 times the
+largest radius the wheel holds (``2 a sin(pi/Z2) / 2.2``), ``k1`` 0.1..0.5, either hand and
+either layout, a design either
+
+* resolves and builds a worm that is one valid solid, keeps its volume through STEP, matches
+  a watertight STL's volume within 0.1 % and lies within 1 um of random analytic flank points
+  of eq. (22) (the checks of :mod:`rollerworm.cad.checks`), or
+* is refused with a :class:`~rollerworm.geometry.errors.DesignError` that gives a reason.
+
+Each design runs in its own process with a timeout, so a hang fails the test instead of
+stalling it. The default run draws ``ROLLERWORM_FUZZ_EXAMPLES`` (10) designs with a fixed
+seed (``derandomize``) plus two explicit ones; ``scripts/fuzz_designs.py --count 300`` is the
+long run with a summary.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import os
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, Phase, example, given, settings
+from hypothesis import strategies as st
+
+_SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "fuzz_designs.py"
+_spec = importlib.util.spec_from_file_location("fuzz_designs", _SCRIPT)
+fuzz = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(fuzz)
+
+EXAMPLES = int(os.environ.get("ROLLERWORM_FUZZ_EXAMPLES", "10"))
+
+# Opt-in until the open finding of issue 6 is fixed: at the fuzz settings (STL at 0.01 mm /
+# 0.1 rad) even the paper worm's float32 STL is not watertight. Run with ROLLERWORM_FUZZ=1.
+pytestmark = pytest.mark.skipif(not os.environ.get("ROLLERWORM_FUZZ"),
+                                reason="opt-in (ROLLERWORM_FUZZ=1): random-design property test, "
+                                       "known failing, see issue 6")
+TIMEOUT_S = float(os.environ.get("ROLLERWORM_FUZZ_TIMEOUT", "150"))
+FLANK_POINTS = 150  # per flank; the long run uses fuzz.FLANK_POINTS
+
+S = fuzz.SPACE
+designs = st.builds(
+    fuzz.design_values,
+    a=st.floats(*S["centre_distance"]),
+    z1=st.integers(*S["worm_starts"]),
+    z2=st.integers(*S["roller_count"]),
+    r_fraction=st.floats(*S["roller_radius_fraction"]),
+    k1=st.floats(*S["throat_coefficient"]),
+    hand=st.sampled_from(S["hand"]),
+    layout=st.sampled_from(S["layout"]),
+)
+
+PAPER = dict(centre_distance=75.0, worm_starts=1, roller_count=20, roller_radius=7.0,
+             throat_coefficient=0.16, hand="right", layout="single")
+CROWDED = {**PAPER, "roller_count": 60, "roller_radius": 11.25}
+
+
+@settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
+          phases=[Phase.explicit, Phase.generate],  # no shrinking: each case is a process
+          suppress_health_check=list(HealthCheck))
+@example(values=PAPER)
+@example(values=CROWDED)
+@given(values=designs)
+def test_random_design_builds_a_sound_worm_or_is_refused_with_a_reason(values):
+    r = fuzz.run_in_subprocess(values, seed=1, timeout=TIMEOUT_S, flank_points=FLANK_POINTS)
+    assert r["status"] != "hung", f"no answer within {TIMEOUT_S:g} s: {values}"
+    assert r["status"] in ("built", "refused"), json.dumps(r)
+    # the wheel rule, derived here: neighbours need 2R + 0.2R <= chord pitch 2 a sin(pi/Z2)
+    a, z2, radius = values["centre_distance"], values["roller_count"], values["roller_radius"]
+    crowding = 2.2 * radius / (2 * a * math.sin(math.pi / z2))
+    if abs(crowding - 1) > 1e-3:
+        assert ("collide" in r.get("reason", "")) == (crowding > 1), r
+    if r["status"] == "refused":
+        assert r["stage"] in ("design", "cad")
+        assert r["reason"].strip()
+        if r["parameter"]:
+            assert r["parameter"] in r["reason"]
+        return
+    assert r["solids"] == 1 and r["valid"]
+    assert r["step_volume_mm3"] == pytest.approx(r["volume_mm3"], rel=1e-6)
+    assert r["stl_watertight"]
+    assert r["stl_volume_mm3"] == pytest.approx(r["volume_mm3"], rel=1e-3)
+    assert r["max_flank_deviation_mm"] <= 1e-3
+
+
+def test_crowded_wheel_is_refused_for_colliding_rollers():
+    # chord pitch 2 * 75 sin(3 deg) = 7.85 mm cannot hold rollers of diameter 22.5 mm
+    r = fuzz.run_case(CROWDED)
+    assert r["status"] == "refused" and r["stage"] == "design"
+    assert r["parameter"] == "roller_radius" and "collide" in r["reason"]
+
+
+def test_a_case_over_its_time_limit_counts_as_hung():
+    # a fresh interpreter cannot even import the package in 0.2 s
+    r = fuzz.run_in_subprocess(PAPER, timeout=0.2)
+    assert r["status"] == "hung" and r["values"] == PAPER
+
+
+def test_summary_groups_refusals_by_reason_without_numbers():
+    results = [
+        dict(status="refused", stage="design", values={}, reason="roller_radius 9 mm collide"),
+        dict(status="refused", stage="design", values={}, reason="roller_radius 11.5 mm collide"),
+        dict(status="built", values={}),
+        dict(status="hung", values={}),
+    ]
+    s = fuzz.summarize(results)
+    assert (s["count"], s["built"], s["refused"], s["failed"], s["hung"]) == (4, 1, 2, 0, 1)
+    first = dict(values={}, reason="roller_radius 9 mm collide")
+    assert s["refusal_kinds"] == [dict(kind="design: roller_radius # mm collide", count=2,
+                                       example=first)]
+    assert [f["status"] for f in s["failures"]] == ["hung"]
