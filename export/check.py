@@ -134,8 +134,10 @@ class CheckResult:
     def failures(self) -> list[Finding]:
         """Findings that make the check fail, worst first per criterion."""
         out = []
-        if self.interference:
-            out += [f for f in (self.worst_penetration, self.worst_volume) if f.amount > 0]
+        if self.worst_penetration.amount > self.tolerance_mm:
+            out.append(self.worst_penetration)
+        if self.worst_volume.amount > VOLUME_EPS:
+            out.append(self.worst_volume)
         if self.backlash_exceeded:
             out.append(self.worst_backlash)
         return out
