@@ -38,9 +38,35 @@ def write_json(target: Path, data: dict) -> None:
         tmp.write_text(json.dumps(data, indent=2, default=float) + "\n", encoding="utf-8")
 
 
+def float32_triangles(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Triangle corners as a binary STL stores them (float32), with every vertex kept distinct.
+
+    An STL reader welds corners by their coordinates. Two mesh vertices closer than float32
+    resolution (~4e-7 mm at 5 mm, ~4e-6 mm at 50 mm) would round to one point; where they are
+    not joined by an edge (two sides of a sliver face) that welds two sheets along an edge and
+    the file is no longer watertight. Each such vertex is moved by one float32 step instead, so
+    the file has exactly the mesh's topology.
+
+    Args:
+        vertices: (n, 3) vertex coordinates, mm.
+        triangles: (m, 3) vertex indices.
+
+    Returns:
+        (m, 3, 3) float32 corners.
+    """
+    points = np.asarray(vertices).astype(np.float32)
+    for _ in range(64):  # each pass separates one member of every coincident group
+        _, first, inverse = np.unique(points, axis=0, return_index=True, return_inverse=True)
+        repeated = first[inverse.reshape(-1)] != np.arange(len(points))
+        if not repeated.any():
+            break
+        points[repeated, 0] = np.nextafter(points[repeated, 0], np.float32(np.inf))
+    return points[np.asarray(triangles)]
+
+
 def write_stl(target: Path, vertices: np.ndarray, triangles: np.ndarray) -> None:
-    """Write a binary STL of a triangle mesh (mm)."""
-    tri = vertices[triangles].astype(np.float32)
+    """Write a binary STL of a triangle mesh (mm) that stays watertight in float32."""
+    tri = float32_triangles(vertices, triangles)
     normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-30)
     rec = np.zeros(len(tri), dtype=[("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")])

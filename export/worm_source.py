@@ -76,9 +76,18 @@ def _from_manifold(solid: m3d.Manifold, source: str) -> WormMesh:
 def _from_shape(shape, tol: float, source: str) -> WormMesh:
     import cadquery as cq
 
-    wrapped = shape if isinstance(shape, cq.Shape) else cq.Shape.cast(shape)
-    verts, tris = wrapped.tessellate(tol / 2, 0.1)
-    return _from_arrays([v.toTuple() for v in verts], tris, source)
+    if isinstance(shape, cq.Workplane):  # what cq.importers.importStep returns
+        solids = shape.solids().vals()
+        if not solids:
+            raise DesignError(f"worm {source} holds no solid", None)
+        shape = solids[0] if len(solids) == 1 else cq.Compound.makeCompound(solids)
+    from ..cad.checks import tessellate
+
+    # absolute deflection: cadquery's Shape.tessellate meshes with a *relative* deflection,
+    # which left 1-2 mm triangles 15 um off a worm flank at tol / 2 = 5 um
+    verts, tris = tessellate(shape.wrapped if isinstance(shape, cq.Shape) else shape,
+                             tol / 2, 0.1)
+    return _from_arrays(verts, tris, source)
 
 
 @contextlib.contextmanager

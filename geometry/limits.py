@@ -21,6 +21,7 @@ from .errors import DesignError
 from .mesh import reach_angle, working_zone
 
 _LENGTH_MARGIN = 0.5  # mm kept between a violation and the worm end face
+FOLD_MARGIN = 0.01  # x R: the groove keeps its flanks this far above the first-kind limit line
 
 
 def signed_regularity(design: Design, u, phi1, flank: str):
@@ -200,6 +201,7 @@ def violations(design: Design):
         found.append((abs(z), f"flank {flank} is undercut at z1 = {z:.2f} mm "
                               f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies below the "
                               f"first-kind limit line)", "undercut"))
+    found += _roller_end_undercut(design)
     z_mid, land = tip_land_profile(design)
     for z, w in zip(z_mid[land < design.min_thread_land], land[land < design.min_thread_land]):
         found.append((abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at z1 = {z:.2f} mm, "
@@ -207,6 +209,41 @@ def violations(design: Design):
                                      "(pointed thread)", "land"))
     found.sort()
     return found, zone
+
+
+def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list:
+    """Places where the roller body below the working zone passes a first-kind limit line.
+
+    Below the limit line a flank folds back: the true groove there is wider than the envelope
+    (undercut) and the groove is built only down to ``limit + FOLD_MARGIN R``. Where that
+    floor is above ``u_min`` while the roller's end lies inside the blank (radius below the
+    tip), the roller end would hit the worm, so the worm must end before that point.
+
+    Returns:
+        ``(|z1| mm, reason, "undercut")`` per wheel angle where it happens: ``|z1|`` is the
+        smallest axial distance of such a roller point inside the tip cylinder.
+    """
+    reach = reach_angle(design)
+    phi2 = np.linspace(-reach, reach, n_phi2)
+    env, R = design.envelope, design.R
+    ring = np.linspace(0.0, 2 * math.pi, 73)[:-1]
+    found = []
+    for flank in FLANKS:
+        floor = limit_line(design, phi2, flank, n_u=801) + FOLD_MARGIN * R
+        for p2, top in zip(phi2, floor):
+            if not top > design.u_min:
+                continue
+            u = np.linspace(design.u_min, min(top, design.u_max), 6)[:, None]
+            local = np.stack(np.broadcast_arrays(R * np.cos(ring), R * np.sin(ring), u), -1)
+            pts = env.to_worm(local, p2 / env.i21, p2)
+            inside = np.hypot(pts[..., 0], pts[..., 1]) < design.tip_radius
+            if inside.any():
+                z = float(np.abs(pts[..., 2][inside]).min())
+                found.append((z, f"flank {flank} is undercut up to u = {top:.2f} mm at phi2 = "
+                                 f"{math.degrees(p2):.1f} deg, above the roller end u_min = "
+                                 f"{design.u_min:.2f} mm, where the roller end is inside the "
+                                 f"blank at z1 = {z:.2f} mm (it would hit the worm)", "undercut"))
+    return found
 
 
 def _culprit(design: Design, kind: str) -> str:

@@ -4,7 +4,9 @@ Every case runs in its own Python process with a timeout. A case is
 
 * **built**: the design resolves, the B-rep worm builds and passes the CAD checks of
   :mod:`rollerworm.cad.checks` (one solid, valid, STEP volume round trip, B-rep volume within
-  0.1 % of a watertight STL, flank within 1 um of random analytic points of eq. (22));
+  0.1 % of a watertight STL, flank within 1 um of random analytic points of eq. (22), no
+  self-intersection by BOPAlgo_CheckerSI) and ``rollerworm check`` over a mesh cycle
+  (no roller, pin or wheel penetrates, backlash under the default limit);
 * **refused**: :func:`~rollerworm.geometry.design.resolve` or the worm construction raises
   :class:`~rollerworm.geometry.errors.DesignError` with a reason;
 * **failed**: a CAD check fails, or any other exception / crash;
@@ -12,8 +14,8 @@ Every case runs in its own Python process with a timeout. A case is
 
 Usage (opt-in; the default test run uses ~10 designs via ``tests/test_random_designs.py``)::
 
-    /work/venv/bin/python scripts/fuzz_designs.py --count 300 [--seed 2026] [--timeout 300]
-        [--json fuzz-summary.json]
+    python scripts/fuzz_designs.py --count 300 [--seed 2026] [--timeout 300] [--jobs 2]
+        [--no-self-intersection] [--json fuzz-summary.json]
 
 prints the counts, every refusal reason with its count, every failure and hang, and writes a
 JSON summary with each case's parameters and outcome (reproduce one case with ``--one``).
@@ -49,6 +51,7 @@ DEFAULT_SEED = 2026
 DEFAULT_TIMEOUT_S = 300.0
 FLANK_POINTS = 300  # random analytic points per flank measured for the deviation
 MAX_DEVIATION_MM = 1e-3
+CHECK_STEPS = 24  # mesh-cycle steps of the interference / backlash check per design
 STL_TOLERANCE_MM = 0.01  # as `rollerworm build`; 0.005 mm takes minutes on a large worm
 VOLUME_REL = {"step": 1e-6, "stl": 1e-3}
 
@@ -80,13 +83,15 @@ def _refused(stage: str, exc, started: float) -> dict:
                 seconds=round(time.perf_counter() - started, 2))
 
 
-def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS) -> dict:
+def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
+             self_intersection: bool = True) -> dict:
     """Resolve, build and check one design in this process.
 
     Args:
         values: Configuration keys.
         seed: Seed of the random flank points.
         flank_points: Random analytic points per flank.
+        self_intersection: Also run BOPAlgo_CheckerSI (the slowest check).
 
     Returns:
         ``status`` (built / refused / failed) with the measured figures, or the refusal's
@@ -143,12 +148,23 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS) -> d
         design, shape, flank_points, seed)
     if not dev <= MAX_DEVIATION_MM:
         failed.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
+    if self_intersection:
+        figures["self_intersects"] = checks.self_intersects(shape)
+        if figures["self_intersects"]:
+            failed.append("BOPAlgo_CheckerSI finds a self-intersection")
+    from rollerworm.export.check import check
+
+    mesh_check = check(design, shape, steps=CHECK_STEPS)
+    figures.update(check_penetration_mm=mesh_check.penetration_mm,
+                   check_volume_mm3=mesh_check.volume_mm3,
+                   check_backlash_arcsec=mesh_check.backlash_arcsec)
+    failed += [f"check: {f.describe()}" for f in mesh_check.failures()]
     figures["seconds"] = round(time.perf_counter() - started, 2)
     return dict(status="failed" if failed else "built", failed=failed, **figures)
 
 
 def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIMEOUT_S,
-                      flank_points: int = FLANK_POINTS) -> dict:
+                      flank_points: int = FLANK_POINTS, self_intersection: bool = True) -> dict:
     """:func:`run_case` in a fresh interpreter; ``hung`` after ``timeout`` seconds.
 
     Returns:
@@ -159,7 +175,7 @@ def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIME
         result_file = Path(tmp) / "result.json"
         cmd = [sys.executable, str(Path(__file__).resolve()), "--one", json.dumps(values),
                "--seed", str(seed), "--flank-points", str(flank_points),
-               "--result", str(result_file)]
+               "--result", str(result_file)] + ([] if self_intersection else ["--no-self-intersection"])
         started = time.perf_counter()
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
@@ -200,7 +216,7 @@ def summarize(results: list[dict]) -> dict:
 def _one(args) -> int:
     values = json.loads(args.one)
     try:
-        result = run_case(values, args.seed, args.flank_points)
+        result = run_case(values, args.seed, args.flank_points, args.self_intersection)
     except Exception:  # noqa: BLE001 - a crash of the product is the finding
         result = dict(status="failed", failed=["exception"], error=traceback.format_exc())
     text = json.dumps(result, default=float)
@@ -219,6 +235,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="seconds per design before it counts as hung")
     parser.add_argument("--flank-points", type=int, default=FLANK_POINTS)
     parser.add_argument("--json", default="fuzz-summary.json", help="summary file")
+    parser.add_argument("--jobs", type=int, default=2, help="designs run at once")
+    parser.add_argument("--no-self-intersection", dest="self_intersection",
+                        action="store_false", help="skip BOPAlgo_CheckerSI (the slowest check)")
     parser.add_argument("--one", metavar="JSON", help=argparse.SUPPRESS)
     parser.add_argument("--result", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
@@ -227,20 +246,25 @@ def main(argv: list[str] | None = None) -> int:
 
     import random
 
+    from concurrent.futures import ThreadPoolExecutor
+
     rng = random.Random(args.seed)
-    results = []
-    for k in range(args.count):
-        values = random_values(rng)
-        r = run_in_subprocess(values, seed=args.seed + k, timeout=args.timeout,
-                              flank_points=args.flank_points)
-        results.append(r)
-        if r["status"] == "hung":
-            extra = f"no result within {args.timeout:g} s"
-        else:
-            extra = (r.get("reason") or "; ".join(r.get("failed", [])) or
-                     f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um")
-        print(f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
-              f"{json.dumps(values)}  {extra[:160]}", flush=True)
+    designs = [random_values(rng) for _ in range(args.count)]
+    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = [pool.submit(run_in_subprocess, values, args.seed + k, args.timeout,
+                               args.flank_points, args.self_intersection)
+                   for k, values in enumerate(designs)]
+        results = []
+        for k, future in enumerate(futures):
+            r = future.result()
+            results.append(r)
+            if r["status"] == "hung":
+                extra = f"no result within {args.timeout:g} s"
+            else:
+                extra = (r.get("reason") or "; ".join(r.get("failed", [])) or
+                         f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um")
+            print(f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
+                  f"{json.dumps(r['values'])}  {extra[:160]}", flush=True)
     summary = summarize(results)
     summary.update(seed=args.seed, timeout_s=args.timeout, cases=results)
     Path(args.json).write_text(json.dumps(summary, indent=1, default=float) + "\n")

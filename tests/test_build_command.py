@@ -87,3 +87,32 @@ def test_failed_write_leaves_no_file_that_looks_finished(tmp_path):
             tmp.write_text("half")
             raise RuntimeError("boom")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_stl_stays_watertight_when_float32_merges_close_vertices(tmp_path):
+    import trimesh
+
+    from rollerworm.export.files import write_stl
+
+    box = trimesh.creation.box(extents=(100.0, 100.0, 100.0))
+    v, f = box.vertices.copy(), box.faces.copy()
+    # split one edge at a point 1e-7 mm from its corner (float32 spacing at 50 mm: 3.8e-6 mm)
+    a, b = f[0, 0], f[0, 1]
+    split = len(v)
+    v = np.vstack([v, v[a] + (v[b] - v[a]) * 1e-7 / np.linalg.norm(v[b] - v[a])])
+    faces = []
+    for tri in f:
+        t = list(tri)
+        if a in t and b in t:
+            i, j = t.index(a), t.index(b)
+            first, second = list(t), list(t)
+            first[j], second[i] = split, split
+            faces += [first, second]
+        else:
+            faces.append(t)
+    fine = trimesh.Trimesh(v, np.array(faces), process=False)
+    assert fine.is_watertight and len(fine.faces) == 14
+    write_stl(tmp_path / "box.stl", fine.vertices, fine.faces)
+    back = trimesh.load(tmp_path / "box.stl")
+    assert back.is_watertight
+    assert back.volume == pytest.approx(1e6, rel=1e-6)

@@ -1,12 +1,10 @@
 """``rollerworm check``: interference and backlash of worm meshes against the roller wheel.
 
-Worms come from ONE fixture, :func:`worm_for`. Until the CAD worm exists it hobs them with the
-benchmark baseline (``benchmarks/hobbing_baseline.py``, N positions, cached in the pytest
-cache); to switch to the CAD worm make it return ``None`` (the checker then builds the worm
-from the design with the CAD function) or the CAD solid.
+Worms are the product's own CAD worms, written to STEP and read back by the checker (the path a
+machined worm's model takes), from ONE fixture, :func:`worm_for`.
 
 Expected values are derived independently of the checker, from the analytic drive:
-* a worm hobbed with radius ``R - e`` is the envelope of that roller; the nominal roller's
+* a worm built for radius ``R - e`` is the envelope of that roller; the nominal roller's
   envelope is its offset by ``e``, so the nominal roller penetrates by ``e`` (normal);
 * a groove wider by ``e`` opens a play ``e / (a |sin theta|)`` per flank (moment arm of the
   contact normal about the wheel axis), bounded by the arms of the working zone;
@@ -16,59 +14,47 @@ Expected values are derived independently of the checker, from the analytic driv
 
 from __future__ import annotations
 
-import hashlib
-import importlib.util
-import os
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from rollerworm.cli import main
-from rollerworm.export.check import ARCSEC, check
+from rollerworm.export.check import ARCSEC, DEFAULT_TOLERANCE, check
 from rollerworm.geometry.design import resolve
 from rollerworm.geometry.mesh import working_zone
 from rollerworm.geometry.params import load_params
 
-ROOT = Path(__file__).resolve().parents[1]
-SAMPLE = ROOT / "samples" / "paper-a75-z20.toml"
-SPLIT = ROOT / "samples" / "split.toml"
-HOB_N = int(os.environ.get("ROLLERWORM_TEST_HOB_N", "720"))  # scallop ~9 um at 720
-# cutter polygon segments: circumscribed, widens the groove by R (1/cos(pi/n) - 1) = 3.7 um at 96
-HOB_SEGMENTS = int(os.environ.get("ROLLERWORM_TEST_HOB_SEGMENTS", "96"))
-TOL = 0.015  # mm, above the hobbed worm's deviation from eq. 22 at HOB_N, HOB_SEGMENTS
+from cad_samples import SAMPLES_DIR, built
+
+SAMPLE = SAMPLES_DIR / "paper-a75-z20.toml"
+SPLIT = SAMPLES_DIR / "split.toml"
+TOL = DEFAULT_TOLERANCE
 STEPS = 12
 
 
-def _baseline():
-    spec = importlib.util.spec_from_file_location("hobbing_baseline",
-                                                  ROOT / "benchmarks" / "hobbing_baseline.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 @pytest.fixture(scope="session")
-def worm_for(request, tmp_path_factory):
-    """worm_for(config, *overrides) -> STL path of that design's worm (the single switch).
+def worm_for(tmp_path_factory):
+    """worm_for(config, *overrides) -> STEP path of that design's CAD worm, built once a session.
 
-    Hobbed worms are kept in the pytest cache (``-p no:cacheprovider``: a session temp dir),
-    keyed by the config, the overrides, HOB_N, HOB_SEGMENTS and the hobbing code.
+    A sample without overrides reuses the solid the CAD tests build (:func:`built`).
     """
-    cache_plugin = getattr(request.config, "cache", None)
-    cache = (Path(cache_plugin.mkdir("hobbed-worms")) if cache_plugin is not None
-             else tmp_path_factory.mktemp("hobbed-worms"))
-    hob = _baseline()
-    code = (ROOT / "benchmarks" / "hobbing_baseline.py").read_text()
+    from rollerworm.cad.worm import build_worm
+    from rollerworm.export.files import write_step_shape
 
-    def make(config, *overrides):
-        key = repr((Path(config).read_text(), overrides, HOB_N, HOB_SEGMENTS, code))
-        key = hashlib.sha1(key.encode()).hexdigest()
-        path = cache / f"{key[:16]}.stl"
-        if not path.exists():
-            design = resolve(load_params(config, overrides))
-            hob.to_trimesh(hob.hobbed_worm(design, HOB_N, segments=HOB_SEGMENTS)).export(path)
-        return path
+    folder = tmp_path_factory.mktemp("cad-worms")
+    made: dict = {}
+
+    def make(config: Path, *overrides: str) -> Path:
+        key = (Path(config).stem, overrides)
+        if key not in made:
+            if overrides:
+                shape = build_worm(resolve(load_params(config, overrides))).shape
+            else:
+                shape = built(key[0])[1].worm.wrapped
+            made[key] = folder / f"worm{len(made)}.step"
+            write_step_shape(made[key], shape, "worm")
+        return made[key]
 
     return make
 
@@ -103,7 +89,7 @@ def test_narrow_groove_fails_as_interference_by_the_radius_difference(worm_for):
     result = check(_design(), worm_for(SAMPLE, "roller_radius=6.97"), steps=STEPS, tolerance=TOL)
     assert result.interference and not result.passed
     assert result.worst_penetration.part == "roller"
-    assert result.penetration_mm == pytest.approx(0.03, abs=0.01)
+    assert result.penetration_mm == pytest.approx(0.03, abs=0.003)
     assert result.volume_mm3 > 0
 
 
@@ -167,3 +153,34 @@ def test_cli_exit_codes_and_json(worm_for, capsys):
     err = capsys.readouterr().err
     assert bad == 1 and "penetration" in err and "roller" in err and "step" in err
     assert main(["check", str(SAMPLE), "--worm", "missing.stl"]) == 2
+
+
+def test_step_worm_is_tessellated_within_half_the_tolerance(worm_for):
+    import cadquery as cq
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+    from OCP.BRepExtrema import BRepExtrema_DistShapeShape
+    from OCP.gp import gp_Pnt
+
+    from rollerworm.export.worm_source import load_worm
+
+    path = worm_for(SAMPLE)
+    mesh = load_worm(path, TOL)
+    shape = cq.importers.importStep(str(path)).val().wrapped
+    rng = np.random.default_rng(3)
+    picks = rng.choice(len(mesh.faces), 400, replace=False)
+    # triangle centroids are where a chord is farthest from a smooth face
+    centroids = mesh.vertices[mesh.faces[picks]].mean(1)
+    dist = [BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, c))).Vertex(),
+                                       shape).Value() for c in centroids]
+    assert max(dist) <= TOL / 2 * 1.05
+    assert np.median(dist) > 1e-5  # the mesh is no finer than asked: the measure can fail
+
+
+def test_small_drive_worm_clears_its_rollers_over_the_cycle(worm_for):
+    # a = 40, R = 2.27: before the length rule counted the roller-end undercut, this worm was
+    # 42.9 mm long and its roller ends penetrated it by 0.26 mm at phi2 ~ 31 deg
+    keys = ("centre_distance=40.0", "roller_count=15", "roller_radius=2.27",
+            "throat_coefficient=0.1")
+    result = check(_design(SAMPLE, *keys), worm_for(SAMPLE, *keys), steps=24)
+    assert result.passed, result.failures()
+    assert result.penetration_mm < 1e-4 and result.volume_mm3 == 0.0

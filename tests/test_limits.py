@@ -119,6 +119,32 @@ def test_pointed_thread_near_the_ends_sets_the_worm_length():
     assert err.value.parameter == "worm_length" and "pointed thread" in str(err.value)
 
 
+SMALL = ["centre_distance=40.0", "roller_count=15", "roller_radius=2.27",
+         "throat_coefficient=0.1"]  # a drive the random-design run found (issue 6)
+
+
+def test_worm_ends_before_roller_ends_meet_the_undercut_below_the_working_zone():
+    """Small drive: flank A's limit line rises above u_min at phi2 > 25 deg, where the
+    roller end is still inside the blank; the worm must end before the roller gets there."""
+    from rollerworm.geometry.errors import DesignError
+
+    d = resolve(load_params(SAMPLE, SMALL))
+    env, R = d.envelope, d.R
+    lim = limits.limit_line(d, np.radians([20.0, 30.0]), "A", n_u=801)
+    assert lim[0] < d.u_min < lim[1]  # the body dips below the line only at the larger angle
+    # independent: the roller end rim (u = u_min) at 30 deg has points inside the tip radius,
+    # the nearest at |z1| = a sin(30 deg) - R cos(...) -- it must lie beyond the worm end
+    ring = np.linspace(0, 2 * math.pi, 721)
+    rim = np.stack([R * np.cos(ring), R * np.sin(ring), np.full_like(ring, d.u_min)], -1)
+    p = env.to_worm(rim, math.radians(30.0) / env.i21, math.radians(30.0))
+    inside = np.hypot(p[:, 0], p[:, 1]) < d.tip_radius
+    assert inside.any() and np.abs(p[inside, 2]).min() > d.worm_length / 2
+    assert d.worm_length == pytest.approx(29.13, abs=0.1)  # the working zone alone gave 42.9
+    with pytest.raises(DesignError) as err:
+        resolve(load_params(SAMPLE, SMALL + ["worm_length=40"]))
+    assert err.value.parameter == "worm_length" and "roller end" in str(err.value)
+
+
 def test_no_land_anywhere_is_refused_naming_roller_radius():
     from rollerworm.geometry.errors import DesignError
     with pytest.raises(DesignError) as err:

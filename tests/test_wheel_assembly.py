@@ -44,12 +44,13 @@ def test_wheel_step_has_named_disk_rollers_and_pins(sample, tmp_path):
     assert len(cq.importers.importStep(str(tmp_path / "wheel.step")).solids().vals()) == 2 * d.z2 + 1
 
 
-def test_assembly_step_holds_worm_and_wheel(sample, tmp_path):
+@pytest.mark.parametrize("name", ["paper-a75-z20", "split"])  # the wheel code is shared
+def test_assembly_step_holds_worm_and_wheel(name, tmp_path):
     import cadquery as cq
 
     from rollerworm.export.files import write_assembly
 
-    _, d, model = sample
+    d, model = built(name)
     write_assembly(tmp_path / "assembly.step", model.assembly)
     names = _names(cq.Assembly.importStep(str(tmp_path / "assembly.step")))
     assert "worm" in names and "wheel" in names and "roller_01" in names

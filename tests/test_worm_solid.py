@@ -101,15 +101,21 @@ def test_left_hand_worm_is_the_mirror_of_the_right_hand_worm():
 
 
 def test_two_start_worm_is_symmetric_under_half_turn():
-    from OCP.BRepBuilderAPI import BRepBuilderAPI_Transform
-    from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt, gp_Trsf
-
+    # point-wise like the mirror test (a Boolean of the turned copy takes ~2 min)
     design, model = built("z1-2")
     shape = model.worm_solid.shape
-    turn = gp_Trsf()
-    turn.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), math.pi)
-    turned = BRepBuilderAPI_Transform(shape, turn, True).Shape()
-    assert sf.volume(sf.boolean("cut", [turned], [shape])) < 1e-4 * sf.volume(shape)
+    pts = _boundary_samples(shape, n=200)
+
+    def turned(angle):
+        c, s = math.cos(angle), math.sin(angle)
+        return np.stack([c * pts[:, 0] - s * pts[:, 1], s * pts[:, 0] + c * pts[:, 1],
+                         pts[:, 2]], -1)
+
+    assert np.median(checks.distances_to_faces(shape, turned(math.pi))) < 1e-6
+    assert np.quantile(checks.distances_to_faces(shape, turned(math.pi)), 0.95) < 1e-3
+    # a quarter turn is not a symmetry of a two-start worm: the flank points leave the
+    # boundary (the tip, bore and end faces are symmetric under any turn)
+    assert np.mean(checks.distances_to_faces(shape, turned(math.pi / 2)) > 0.01) > 0.3
 
 
 def test_split_sections_relieve_the_passive_flank():
