@@ -1,7 +1,8 @@
 """Wall time of ``rollerworm.export.check.check`` on the sample: 360 steps, median of 3.
 
-Usage: ``python benchmarks/check_time.py [WORM.stl] [--steps N] [--repeat K] [--baseline K]``.
-Without a worm file it hobs one with ``benchmarks/hobbing_baseline.py`` (N = 1440, not timed).
+Usage: ``python benchmarks/check_time.py [WORM.step|.stl] [--steps N] [--repeat K] [--baseline K]``.
+Without a worm file it builds the sample's CAD worm and writes it to STEP (not timed); each
+timed run reads and tessellates that file, as ``rollerworm check --worm worm.step`` does.
 Prints every run's time, the median and the check's figures, and same-run baselines (the
 machine may be shared, so compare ratios): the cost of one step's boolean of the old method
 (worm wedges of the sector with all parts of the step, median of 10) and, unless
@@ -43,8 +44,11 @@ def main(argv=None) -> int:
     design = resolve(load_params(hobbing_baseline.SAMPLE))
     worm = args.worm
     if worm is None:
-        worm = str(Path(tempfile.mkdtemp()) / "hobbed.stl")
-        hobbing_baseline.to_trimesh(hobbing_baseline.hobbed_worm(design, 1440, 128)).export(worm)
+        from rollerworm.cad.worm import build_worm
+        from rollerworm.export.files import write_step_shape
+
+        worm = Path(tempfile.mkdtemp()) / "worm.step"
+        write_step_shape(worm, build_worm(design).shape, "worm")
     times = []
     for _ in range(args.repeat):
         t0 = time.perf_counter()

@@ -1,7 +1,7 @@
 """Virtual hobbing: a reference worm mesh made by cutting a blank with the roller at N positions.
 
-Benchmark code, not product code: it stands in for the B-rep worm of :mod:`rollerworm.cad`
-while that is not available, and measures how close a hobbed mesh comes to eq. (22).
+Benchmark code, not product code: the approach other worm tools take, set beside rollerworm's
+B-rep worm (:mod:`rollerworm.cad.worm`): how long it takes and how close it comes to eq. (22).
 
 The blank is a manifold3d cylinder of the tip radius and the worm length. The cutter is the
 roller body (radius ``R``) from the root radius (``u = root_radius``, so the swept free end
@@ -158,18 +158,30 @@ def flank_deviation(design: Design, mesh: trimesh.Trimesh, n_u: int = 25, n_phi:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Print wall time, triangle count and flank deviation for N = 90, 360, 1440."""
+    """Print wall time, size and flank deviation for N = 90, 360, 1440 and for rollerworm."""
     argv = sys.argv[1:] if argv is None else argv
     design = resolve(load_params(argv[0] if argv else SAMPLE))
+    print(f"{'method':>16s} {'time s':>8s} {'triangles':>10s} {'max |dev| um':>13s}")
     for n in (90, 360, 1440):
         t0 = time.perf_counter()
         worm = hobbed_worm(design, n)
         mesh = to_trimesh(worm)
         dt = time.perf_counter() - t0
         dev = flank_deviation(design, mesh)
-        print(f"N={n:5d}  {dt:6.2f} s  {len(mesh.faces):8d} triangles  volume {worm.volume():.1f} mm^3  "
-              + "  ".join(f"flank {f}: max |dev| {v['max_abs'] * 1e3:.2f} um "
-                          f"[{v['min'] * 1e3:+.2f}, {v['max'] * 1e3:+.2f}]" for f, v in dev.items()))
+        worst = max(v["max_abs"] for v in dev.values())
+        print(f"{'hobbing N=' + str(n):>16s} {dt:8.2f} {len(mesh.faces):10d} {worst * 1e3:13.2f}  "
+              + "  ".join(f"flank {f} [{v['min'] * 1e3:+.2f}, {v['max'] * 1e3:+.2f}] um"
+                          for f, v in dev.items()))
+    from rollerworm.cad import checks
+    from rollerworm.cad.worm import build_worm
+
+    t0 = time.perf_counter()
+    shape = build_worm(design).shape
+    dt = time.perf_counter() - t0
+    # the B-rep is exact to its faces: distance of 2000 random analytic points per flank
+    worst = checks.max_flank_deviation(design, shape, 2000, seed=0)
+    print(f"{'rollerworm B-rep':>16s} {dt:8.2f} {'-':>10s} {worst * 1e3:13.4f}  "
+          "(faces, not a mesh; its STL error is the --stl-tolerance chosen)")
     return 0
 
 
