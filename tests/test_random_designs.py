@@ -5,8 +5,9 @@ largest radius the wheel holds (``2 a sin(pi/Z2) / 2.2``), ``k1`` 0.1..0.5, eith
 either layout, a design either
 
 * resolves and builds a worm that is one valid solid, keeps its volume through STEP, matches
-  a watertight STL's volume within 0.1 % and lies within 1 um of random analytic flank points
-  of eq. (22) (the checks of :mod:`rollerworm.cad.checks`), or
+  a watertight STL's volume within 0.1 %, lies within 1 um of random analytic flank points
+  of eq. (22) (the checks of :mod:`rollerworm.cad.checks`) and passes ``check`` over a mesh
+  cycle, or
 * is refused with a :class:`~rollerworm.geometry.errors.DesignError` that gives a reason.
 
 Each design runs in its own process with a timeout, so a hang fails the test instead of
@@ -34,11 +35,11 @@ _spec.loader.exec_module(fuzz)
 
 EXAMPLES = int(os.environ.get("ROLLERWORM_FUZZ_EXAMPLES", "10"))
 
-# Opt-in until the open finding of issue 6 is fixed: at the fuzz settings (STL at 0.01 mm /
-# 0.1 rad) even the paper worm's float32 STL is not watertight. Run with ROLLERWORM_FUZZ=1.
+# Opt-in: a random design takes from seconds (refused) to several minutes (a large three-start
+# worm tessellated at 0.005 mm for the check), too long for the default run. ROLLERWORM_FUZZ=1.
 pytestmark = pytest.mark.skipif(not os.environ.get("ROLLERWORM_FUZZ"),
                                 reason="opt-in (ROLLERWORM_FUZZ=1): random-design property test, "
-                                       "known failing, see issue 6")
+                                       "seconds to minutes per design")
 TIMEOUT_S = float(os.environ.get("ROLLERWORM_FUZZ_TIMEOUT", "150"))
 FLANK_POINTS = 150  # per flank; the long run uses fuzz.FLANK_POINTS
 
@@ -66,7 +67,8 @@ CROWDED = {**PAPER, "roller_count": 60, "roller_radius": 11.25}
 @example(values=CROWDED)
 @given(values=designs)
 def test_random_design_builds_a_sound_worm_or_is_refused_with_a_reason(values):
-    r = fuzz.run_in_subprocess(values, seed=1, timeout=TIMEOUT_S, flank_points=FLANK_POINTS)
+    r = fuzz.run_in_subprocess(values, seed=1, timeout=TIMEOUT_S, flank_points=FLANK_POINTS,
+                               self_intersection=False)
     assert r["status"] != "hung", f"no answer within {TIMEOUT_S:g} s: {values}"
     assert r["status"] in ("built", "refused"), json.dumps(r)
     # the wheel rule, derived here: neighbours need 2R + 0.2R <= chord pitch 2 a sin(pi/Z2)
@@ -85,6 +87,7 @@ def test_random_design_builds_a_sound_worm_or_is_refused_with_a_reason(values):
     assert r["stl_watertight"]
     assert r["stl_volume_mm3"] == pytest.approx(r["volume_mm3"], rel=1e-3)
     assert r["max_flank_deviation_mm"] <= 1e-3
+    assert r["failed"] == [], r["failed"]  # incl. the mesh-cycle check
 
 
 def test_crowded_wheel_is_refused_for_colliding_rollers():
