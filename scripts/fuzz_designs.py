@@ -35,6 +35,8 @@ import time
 import traceback
 from pathlib import Path
 
+from rollerworm.export.atomic import atomic_path
+
 # documented valid space (issue 6). The roller radius is drawn as a fraction of the largest
 # radius the wheel holds without colliding rollers at the rule gap 0.2 R,
 # R_max = 2 a sin(pi / Z2) / 2.2; fractions above 1 probe that refusal.
@@ -52,7 +54,10 @@ DEFAULT_TIMEOUT_S = 300.0
 FLANK_POINTS = 300  # random analytic points per flank measured for the deviation
 MAX_DEVIATION_MM = 1e-3
 CHECK_STEPS = 24  # mesh-cycle steps of the interference / backlash check per design
+# check tolerance: its tessellation (tol / 2) is the STL's, which OCCT then reuses; the 0.01 mm
+# default would mesh a large worm into millions of triangles (minutes per design)
 STL_TOLERANCE_MM = 0.01  # as `rollerworm build`; 0.005 mm takes minutes on a large worm
+CHECK_TOLERANCE_MM = 2 * STL_TOLERANCE_MM
 VOLUME_REL = {"step": 1e-6, "stl": 1e-3}
 
 
@@ -116,11 +121,13 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
     from rollerworm.cad.worm import build_worm
     from rollerworm.export.files import write_step_shape, write_stl
 
+    built_at = time.perf_counter()
     try:
         shape = build_worm(design).shape
     except DesignError as exc:
         return _refused("cad", exc, started)
-    figures, failed = {"worm_length_mm": design.worm_length}, []
+    figures, failed = {"worm_length_mm": design.worm_length,
+                       "build_seconds": round(time.perf_counter() - built_at, 2)}, []
     figures["solids"] = len(sf.subshapes(shape, TopAbs_SOLID))
     if figures["solids"] != 1:
         failed.append(f"{figures['solids']} solids")
@@ -154,7 +161,9 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
             failed.append("BOPAlgo_CheckerSI finds a self-intersection")
     from rollerworm.export.check import check
 
-    mesh_check = check(design, shape, steps=CHECK_STEPS)
+    checked_at = time.perf_counter()
+    mesh_check = check(design, shape, steps=CHECK_STEPS, tolerance=CHECK_TOLERANCE_MM)
+    figures["check_seconds"] = round(time.perf_counter() - checked_at, 2)
     figures.update(check_penetration_mm=mesh_check.penetration_mm,
                    check_volume_mm3=mesh_check.volume_mm3,
                    check_backlash_arcsec=mesh_check.backlash_arcsec)
@@ -227,6 +236,15 @@ def _one(args) -> int:
     return 0
 
 
+def _write_summary(args, results: list[dict]) -> dict:
+    summary = summarize(results)
+    summary.update(seed=args.seed, timeout_s=args.timeout, requested=args.count,
+                   self_intersection=args.self_intersection, cases=results)
+    with atomic_path(Path(args.json)) as tmp:
+        tmp.write_text(json.dumps(summary, indent=1, default=float) + "\n")
+    return summary
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=300, help="number of random designs")
@@ -265,9 +283,7 @@ def main(argv: list[str] | None = None) -> int:
                          f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um")
             print(f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
                   f"{json.dumps(r['values'])}  {extra[:160]}", flush=True)
-    summary = summarize(results)
-    summary.update(seed=args.seed, timeout_s=args.timeout, cases=results)
-    Path(args.json).write_text(json.dumps(summary, indent=1, default=float) + "\n")
+            summary = _write_summary(args, results)  # after every case: a stopped run keeps it
     print(f"\n{summary['count']} designs (seed {args.seed}): {summary['built']} built, "
           f"{summary['refused']} refused, {summary['failed']} failed, {summary['hung']} hung")
     for kind in summary["refusal_kinds"]:
