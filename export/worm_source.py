@@ -5,16 +5,15 @@ The checker works on one tessellated worm (:class:`WormMesh`) in the worm frame 
 
 * ``.stl`` (or any mesh format trimesh reads): used as is; its own tessellation tolerance is
   whatever the file was written with;
-* ``.step`` / ``.stp``: read with cadquery and tessellated with chordal tolerance ``tol / 2``;
+* ``.step`` / ``.stp``: read with cadquery and tessellated with an absolute chordal
+  deflection ``tol / 2``;
 * a manifold3d ``Manifold``, a ``trimesh.Trimesh`` or a cadquery/OCP shape in memory;
-* nothing: the worm is built from the design by the CAD function
-  :data:`CAD_WORM_FUNCTION` when that module provides it.
+* nothing: the worm is built from the design (:func:`rollerworm.cad.worm.build_worm`).
 """
 
 from __future__ import annotations
 
 import contextlib
-import importlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,10 +21,6 @@ import manifold3d as m3d
 import numpy as np
 
 from ..geometry.errors import DesignError
-
-# module, function of the B-rep worm builder: function(design) -> WormSolid (``.shape``) or shape
-CAD_WORM_FUNCTION = ("rollerworm.cad.worm", "build_worm")
-
 
 @dataclass(frozen=True)
 class WormMesh:
@@ -139,15 +134,6 @@ def load_worm(path: str | Path, tol: float) -> WormMesh:
     return _from_arrays(mesh.vertices, mesh.faces, path.name)
 
 
-def cad_worm_builder():
-    """The CAD worm function ``f(design) -> shape`` if the CAD module provides it, else None."""
-    module, name = CAD_WORM_FUNCTION
-    try:
-        return getattr(importlib.import_module(module), name, None)
-    except ImportError:
-        return None
-
-
 def worm_mesh(worm, design, tol: float) -> WormMesh:
     """Turn any accepted worm source into a :class:`WormMesh`.
 
@@ -162,7 +148,7 @@ def worm_mesh(worm, design, tol: float) -> WormMesh:
         The worm mesh.
 
     Raises:
-        DesignError: The source cannot be read, or no CAD worm builder exists yet.
+        DesignError: The source cannot be read, or the design's worm cannot be built.
     """
     if isinstance(worm, WormMesh):
         return worm
@@ -171,13 +157,9 @@ def worm_mesh(worm, design, tol: float) -> WormMesh:
     if isinstance(worm, m3d.Manifold):
         return _from_manifold(worm, "memory")
     if worm is None:
-        build = cad_worm_builder()
-        if build is None:
-            raise DesignError("no worm given and the CAD worm builder "
-                              f"{'.'.join(CAD_WORM_FUNCTION)} is not available; "
-                              "pass --worm FILE", None)
-        built = build(design)
-        return _from_shape(getattr(built, "shape", built), tol, "design")
+        from ..cad.worm import build_worm
+
+        return _from_shape(build_worm(design).shape, tol, "design")
     if hasattr(worm, "vertices") and hasattr(worm, "faces"):
         return _from_arrays(worm.vertices, worm.faces, "memory")
     return _from_shape(worm, tol, "memory")

@@ -184,3 +184,11 @@ def test_small_drive_worm_clears_its_rollers_over_the_cycle(worm_for):
     result = check(_design(SAMPLE, *keys), worm_for(SAMPLE, *keys), steps=24)
     assert result.passed, result.failures()
     assert result.penetration_mm < 1e-4 and result.volume_mm3 == 0.0
+
+
+def test_api_builds_the_design_worm_when_no_worm_is_given():
+    import rollerworm
+
+    result = rollerworm.check(rollerworm.load_params(SAMPLE), steps=3)
+    assert result.passed and result.worm_source == "design"
+    assert result.backlash_arcsec < result.max_backlash_arcsec
