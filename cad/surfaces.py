@@ -110,8 +110,16 @@ def _as_list(shapes) -> TopTools_ListOfShape:
     return out
 
 
-def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
+def boolean(kind: str, arguments, tools, oriented_boxes: bool = False) -> TopoDS_Shape:
     """One Boolean operation on fresh arguments (``"cut"`` or ``"fuse"``).
+
+    Args:
+        kind: ``"cut"`` or ``"fuse"``.
+        arguments: Shapes operated on.
+        tools: Shapes cut away or fused.
+        oriented_boxes: Reject face pairs by oriented bounding boxes. Faster when the tools
+            are several helical grooves whose axis-aligned boxes all overlap (a two-start
+            worm: 23 s instead of 35 s), slower for one groove (6.1 s instead of 3.5-5.4 s).
 
     Raises:
         RuntimeError: OCCT reports an error.
@@ -120,6 +128,7 @@ def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
     op.SetArguments(_as_list(arguments))
     op.SetTools(_as_list(tools))
     op.SetRunParallel(True)
+    op.SetUseOBB(oriented_boxes)
     op.Build()
     if not op.IsDone():
         raise RuntimeError(f"Boolean {kind} failed")

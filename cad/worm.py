@@ -232,7 +232,7 @@ def _section(design: Design, z_range, offsets):
     bore = design.params.worm_bore_diameter / 2
     blank = sf.revolved(_blank_profile(design.tip_radius, bore, *z_range,
                                        design.params.worm_chamfer))
-    return sf.boolean("cut", [blank], tools), groove
+    return sf.boolean("cut", [blank], tools, oriented_boxes=design.z1 > 1), groove
 
 
 def _section_offsets(design: Design) -> list[tuple[tuple[float, float], dict]]:
