@@ -151,10 +151,17 @@ def subshapes(shape, kind) -> list:
     return out
 
 
+VOLUME_EPS = 1e-7  # relative error bound of the adaptive volume integration
+
+
 def volume(shape) -> float:
-    """Volume of a solid or compound, mm^3."""
+    """Volume of a solid or compound, mm^3, integrated adaptively to ``VOLUME_EPS``.
+
+    OCCT's default (fixed-order Gauss) integration was off by 1.2e-4 relative on a worm of the
+    random-design run, and gave its STEP copy a different value; the adaptive one agreed to 4e-11.
+    """
     props = GProp_GProps()
-    BRepGProp.VolumeProperties_s(shape, props)
+    BRepGProp.VolumeProperties_s(shape, props, VOLUME_EPS)
     return props.Mass()
 
 

@@ -138,7 +138,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
     with tempfile.TemporaryDirectory() as tmp:
         write_step_shape(Path(tmp) / "worm.step", shape, "worm")
         back = cq.importers.importStep(str(Path(tmp) / "worm.step")).solids().vals()
-        figures["step_volume_mm3"] = sum(s.Volume() for s in back)
+        figures["step_volume_mm3"] = sum(sf.volume(s.wrapped) for s in back)
         if len(back) != 1 or not math.isclose(figures["step_volume_mm3"], volume,
                                               rel_tol=VOLUME_REL["step"]):
             failed.append(f"STEP round trip: {len(back)} solids, volume "

@@ -7,6 +7,7 @@ import json
 import numpy as np
 import pytest
 
+from rollerworm.cad import surfaces as sf
 from rollerworm.cli import main
 from cad_samples import SAMPLES_DIR
 
@@ -49,7 +50,7 @@ def test_stl_file_volume_matches_step_volume(build_dir):
     mesh = trimesh.load(build_dir / "worm.stl")
     step = cq.importers.importStep(str(build_dir / "worm.step")).solids().vals()
     assert mesh.is_watertight and len(step) == 1
-    assert mesh.volume == pytest.approx(step[0].Volume(), rel=1e-3)
+    assert mesh.volume == pytest.approx(sf.volume(step[0].wrapped), rel=1e-3)
 
 
 def test_preview_is_a_png_image(build_dir):

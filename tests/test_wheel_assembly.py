@@ -56,7 +56,7 @@ def test_assembly_step_holds_worm_and_wheel(name, tmp_path):
     assert "worm" in names and "wheel" in names and "roller_01" in names
     solids = cq.importers.importStep(str(tmp_path / "assembly.step")).solids().vals()
     assert len(solids) == 2 * d.z2 + 2
-    vols = sorted(s.Volume() for s in solids)
+    vols = sorted(sf.volume(s.wrapped) for s in solids)
     assert any(v == pytest.approx(sf.volume(model.worm_solid.shape), rel=1e-6) for v in vols)
 
 

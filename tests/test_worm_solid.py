@@ -36,7 +36,7 @@ def test_step_round_trip_keeps_the_volume(sample, tmp_path):
     write_step_shape(tmp_path / "worm.step", shape, "worm")
     back = cq.importers.importStep(str(tmp_path / "worm.step")).solids().vals()
     assert len(back) == 1
-    assert back[0].Volume() == pytest.approx(sf.volume(shape), rel=1e-6)
+    assert sf.volume(back[0].wrapped) == pytest.approx(sf.volume(shape), rel=1e-6)
 
 
 def test_stl_is_watertight_manifold_and_matches_brep_volume(sample, tmp_path):
@@ -178,3 +178,23 @@ def test_groove_bottom_radius_is_the_virtual_roller_end(sample):
     _, design, model = sample
     assert model.worm_solid.bottom_min_radius == pytest.approx(
         design.u_min - END_MARGIN * design.R, abs=1e-6)
+
+
+def test_volume_is_integrated_accurately_enough_to_survive_the_step_round_trip(tmp_path):
+    # a split worm of the random-design run: OCCT's default integration gave 127,337.6 mm^3
+    # here and 127,352.4 mm^3 for its STEP copy (1.2e-4 apart); both are 127,349.05 adaptively
+    import cadquery as cq
+
+    from rollerworm.cad.worm import build_worm
+    from rollerworm.export.files import write_step_shape
+    from rollerworm.geometry.design import resolve
+    from rollerworm.geometry.params import params_from_mapping
+
+    design = resolve(params_from_mapping(dict(
+        centre_distance=102.465, worm_starts=1, roller_count=48, roller_radius=5.76,
+        throat_coefficient=0.2504, hand="right", layout="split")))
+    shape = build_worm(design).shape
+    write_step_shape(tmp_path / "worm.step", shape, "worm")
+    back = cq.importers.importStep(str(tmp_path / "worm.step")).solids().vals()
+    assert len(back) == 1
+    assert sf.volume(back[0].wrapped) == pytest.approx(sf.volume(shape), rel=1e-8)
