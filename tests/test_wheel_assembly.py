@@ -93,6 +93,9 @@ def test_assembly_places_rollers_where_the_envelope_puts_them(name, phi1_deg):
 def test_build123d_conversion_keeps_parts_and_volumes():
     d, model = built("paper-a75-z20")
     parts = model.to_build123d()
-    assert parts["worm"].volume == pytest.approx(sf.volume(model.worm_solid.shape), rel=1e-9)
+    # same geometry: equal by our integration; build123d's own (OCCT default order) is close
+    assert sf.volume(parts["worm"].wrapped) == pytest.approx(sf.volume(model.worm_solid.shape),
+                                                             rel=1e-12)
+    assert parts["worm"].volume == pytest.approx(sf.volume(model.worm_solid.shape), rel=1e-5)
     labels = sorted(c.label for c in parts["wheel"].children)
     assert labels[0] == "disk" and len(labels) == 2 * d.z2 + 1
