@@ -23,9 +23,10 @@ roller radius R:
   ``phi2 = acos(1 - R/a)`` the half rim circle. The 0.04 R margin below the physical end
   covers the rounding of the profile's kinks (over 0.2 R of arc, inside the end disk) and
   the bicubic interpolation between grid rows. ``u_end`` is raised smoothly where the
-  lengthened flank would reach its first-kind limit line (kept 0.01 R above it; only
-  flank A near the worm ends), which exceeds ``u_min`` only where the roller end is outside
-  the blank (checked against the roller bodies in the tests);
+  lengthened flank would reach its first-kind limit line (kept ``FOLD_MARGIN`` R above it;
+  only flank A near the worm ends); the worm length rule ends the worm before that floor
+  exceeds ``u_min`` with the roller end inside the blank
+  (:func:`rollerworm.geometry.limits.violations`);
 * wheel angles covered: every ``phi2`` at which the roller can touch the blank of the
   section, i.e. ``|phi2| <= reach_angle`` and the roller axially within R of the section;
 * split layout: section A (``z < -gap/2``) keeps flank A exact and moves flank B by

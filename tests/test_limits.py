@@ -139,7 +139,18 @@ def test_worm_ends_before_roller_ends_meet_the_undercut_below_the_working_zone()
     p = env.to_worm(rim, math.radians(30.0) / env.i21, math.radians(30.0))
     inside = np.hypot(p[:, 0], p[:, 1]) < d.tip_radius
     assert inside.any() and np.abs(p[inside, 2]).min() > d.worm_length / 2
-    assert d.worm_length == pytest.approx(29.13, abs=0.1)  # the working zone alone gave 42.9
+    # and the worm is not shorter than needed: the nearest such rim point over all wheel
+    # angles whose limit line is above u_min, less the 0.5 mm end margin
+    nearest = np.inf
+    for p2 in np.radians(np.linspace(-40.0, 40.0, 801)):
+        lines = [limits.limit_line(d, [p2], f, n_u=801)[0] for f in ("A", "B")]
+        if not np.nanmax(lines + [-np.inf]) + limits.FOLD_MARGIN * R > d.u_min:
+            continue
+        q = env.to_worm(rim, p2 / env.i21, p2)
+        ins = np.hypot(q[:, 0], q[:, 1]) < d.tip_radius
+        if ins.any():
+            nearest = min(nearest, float(np.abs(q[ins, 2]).min()))
+    assert nearest - 0.5 - 0.3 <= d.worm_length / 2 < nearest
     with pytest.raises(DesignError) as err:
         resolve(load_params(SAMPLE, SMALL + ["worm_length=40"]))
     assert err.value.parameter == "worm_length" and "roller end" in str(err.value)
