@@ -130,8 +130,9 @@ def distances_to_faces(shape, points: np.ndarray, box_margin: float = 0.05) -> n
 
     Candidate faces are those whose bounding box (grown by ``box_margin`` mm) holds the
     point; each candidate's surface is projected on and the foot accepted only if the face
-    classifier puts its parameters inside the face. A point with no such foot (it projects
-    onto a face boundary) is measured with BRepExtrema_DistShapeShape.
+    classifier puts its parameters inside the face. The nearest such foot bounds the distance
+    from above; a point with no foot within ``box_margin`` (its nearest point is on an edge, or
+    it lies off the worm) is measured exactly with BRepExtrema_DistShapeShape.
     """
     faces = []
     for f in subshapes(shape, TopAbs_FACE):
@@ -153,7 +154,7 @@ def distances_to_faces(shape, points: np.ndarray, box_margin: float = 0.05) -> n
             state = BRepClass_FaceClassifier(face, gp_Pnt2d(uu, vv), 1e-7).State()
             if state in (TopAbs_IN, TopAbs_ON):
                 out[i] = min(out[i], proj.LowerDistance())
-        if not np.isfinite(out[i]):  # foot on a face boundary: exact distance to the shape
+        if not out[i] <= box_margin:
             ext = BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp).Vertex(), shape)
             out[i] = ext.Value()
     return out

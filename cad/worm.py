@@ -46,11 +46,10 @@ from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.errors import DesignError
 from ..geometry.groove_bottom import bottom_profiles, piece_rows
-from ..geometry.limits import FOLD_MARGIN, limit_line
+from ..geometry.limits import END_MARGIN, FOLD_MARGIN, limit_line
 from ..geometry.mesh import reach_angle
 from . import surfaces as sf
 
-END_MARGIN = 0.04      # x R: virtual roller end below the physical one (covers the fit)
 TOP_ABOVE_TIP = 0.05    # x R: groove top above the tip radius
 ANGLE_MARGIN = math.radians(0.5)  # groove continued beyond the last touching wheel angle
 BAND_ANGLE = math.pi    # largest phi1 span of one face: half a worm turn

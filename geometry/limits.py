@@ -5,6 +5,10 @@
   changes sign across the line; the flank is folded (undercut) where the sign has flipped.
 * Thread land: on the tip cylinder, the axial distance between a groove pass and the next
   one (next start, or the next turn for Z1 = 1) at the same angular position.
+* Thread cut-through: below the tip a flank point must also stay outside the roller of every
+  other pass (the other starts, and the same start one roller pitch or more away). Near the
+  worm ends the roller axis passes ``a (1 - cos phi2)`` beside the worm axis, so a large
+  roller can cut the neighbouring pass's flank there although the tip land is wide.
 * Length rule: the worm may extend axially up to the first point where either limit is
   violated in the working zone, and no further than the rollers reach.
 """
@@ -22,6 +26,7 @@ from .mesh import reach_angle, working_zone
 
 _LENGTH_MARGIN = 0.5  # mm kept between a violation and the worm end face
 FOLD_MARGIN = 0.01  # x R: the groove keeps its flanks this far above the first-kind limit line
+END_MARGIN = 0.04  # x R: the groove is cut by a roller lengthened this far below its end u_min
 
 
 def signed_regularity(design: Design, u, phi1, flank: str):
@@ -202,6 +207,7 @@ def violations(design: Design):
                               f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies below the "
                               f"first-kind limit line)", "undercut"))
     found += _roller_end_undercut(design)
+    found += _thread_cut_through(design, zone)
     z_mid, land = tip_land_profile(design)
     for z, w in zip(z_mid[land < design.min_thread_land], land[land < design.min_thread_land]):
         found.append((abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at z1 = {z:.2f} mm, "
@@ -243,6 +249,55 @@ def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list:
                                  f"{math.degrees(p2):.1f} deg, above the roller end u_min = "
                                  f"{design.u_min:.2f} mm, where the roller end is inside the "
                                  f"blank at z1 = {z:.2f} mm (it would hit the worm)", "undercut"))
+    return found
+
+
+def _thread_cut_through(design: Design, zone, n_phi2: int = 721, step: int = 4) -> list:
+    """Flank points inside the blank that the roller of another pass reaches.
+
+    Every roller position the wheel passes through (``|phi2| <= reach``, each worm start) is
+    tried against every ``step``-th zone point inside the tip cylinder, except the generating
+    roller's own pass within half a roller pitch of the point's wheel angle (the envelope
+    touches it there). The roller is taken as cut by the CAD groove, lengthened by
+    ``END_MARGIN R`` below ``u_min``; the split layout's relief thins the thread further.
+
+    Returns:
+        ``(|z1| mm, reason, "land")`` per cut point.
+    """
+    env, R = design.envelope, design.R
+    reach = reach_angle(design)
+    phi2 = np.linspace(-reach, reach, n_phi2)
+    origin = env.to_worm(np.zeros((n_phi2, 3)), phi2 / env.i21, phi2)
+    axis = env.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], (n_phi2, 3)), phi2 / env.i21,
+                              phi2)
+    u_lo = design.u_min - END_MARGIN * R
+    relief = design.params.flank_relief if design.layout == "split" else 0.0
+    own = np.pi / design.z2
+    found = []
+    for flank in FLANKS:
+        pts = zone.points[flank][::step, ::step]
+        own_phi2 = zone.phi2[::step]
+        gap = np.full(pts.shape[:2], np.inf)
+        for k in range(design.z1):
+            ang = -2 * np.pi * k / design.z1
+            c, s = math.cos(ang), math.sin(ang)
+            q = np.stack([c * pts[..., 0] - s * pts[..., 1], s * pts[..., 0] + c * pts[..., 1],
+                          pts[..., 2]], -1)
+            for i in range(len(q)):  # one row of points against every roller position
+                r = q[i][:, None, :] - origin[None]
+                t = np.einsum("npi,pi->np", r, axis)
+                radial = np.linalg.norm(r - t[..., None] * axis[None], axis=-1)
+                reach_it = (t >= u_lo) & (t <= design.u_max)
+                if k == 0:
+                    reach_it &= np.abs(phi2 - own_phi2[i])[None, :] > own
+                gap[i] = np.minimum(gap[i], np.where(reach_it, radial - R, np.inf).min(1))
+        inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
+        for i, j in np.argwhere(inside & (gap < relief)):
+            z = float(pts[i, j, 2])
+            found.append((abs(z), f"the roller of the neighbouring pass cuts flank {flank} at "
+                                  f"z1 = {z:.2f} mm (phi2 = {math.degrees(own_phi2[i]):.1f} deg, "
+                                  f"u = {zone.u[::step][j]:.2f} mm) by {relief - gap[i, j]:.3f} mm: "
+                                  "the thread is cut through below the tip", "land"))
     return found
 
 

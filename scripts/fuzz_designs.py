@@ -83,6 +83,12 @@ def random_values(rng) -> dict:
                          rng.choice(s["layout"]))
 
 
+def _lap(figures: dict, name: str, since: float) -> float:
+    now = time.perf_counter()
+    figures[f"{name}_seconds"] = round(now - since, 2)
+    return now
+
+
 def _refused(stage: str, exc, started: float) -> dict:
     return dict(status="refused", stage=stage, parameter=exc.parameter, reason=str(exc),
                 seconds=round(time.perf_counter() - started, 2))
@@ -135,6 +141,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
     if not figures["valid"]:
         failed.append("BRepCheck invalid")
     volume = figures["volume_mm3"] = sf.volume(shape)
+    stage = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         write_step_shape(Path(tmp) / "worm.step", shape, "worm")
         back = cq.importers.importStep(str(Path(tmp) / "worm.step")).solids().vals()
@@ -143,6 +150,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
                                               rel_tol=VOLUME_REL["step"]):
             failed.append(f"STEP round trip: {len(back)} solids, volume "
                           f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
+        stage = _lap(figures, "step", stage)
         write_stl(Path(tmp) / "worm.stl", *checks.tessellate(shape, STL_TOLERANCE_MM, 0.1))
         mesh = trimesh.load(str(Path(tmp) / "worm.stl"))
         figures["stl_watertight"] = bool(mesh.is_watertight)
@@ -151,10 +159,12 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
             failed.append("STL not watertight")
         if not math.isclose(mesh.volume, volume, rel_tol=VOLUME_REL["stl"]):
             failed.append(f"STL volume {mesh.volume:.6g} vs B-rep {volume:.6g} mm^3")
+        stage = _lap(figures, "stl", stage)
     dev = figures["max_flank_deviation_mm"] = checks.max_flank_deviation(
         design, shape, flank_points, seed)
     if not dev <= MAX_DEVIATION_MM:
         failed.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
+    stage = _lap(figures, "deviation", stage)
     if self_intersection:
         figures["self_intersects"] = checks.self_intersects(shape)
         if figures["self_intersects"]:

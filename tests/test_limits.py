@@ -80,18 +80,58 @@ def _roller_frame(env, pts, phi1, phi2):
     return np.stack([x * c2 + pts[..., 2] * s2 - env.a, -x * s2 + pts[..., 2] * c2, yn], -1)
 
 
+def _deepest_roller_intrusion(d, pts, n_sweep=4001):
+    """Second method for 'no roller cuts the flank': sweep the physical roller body of every
+    worm start over the whole mesh and return, per point, how deep it ever lies inside it, mm.
+    The generating roller itself only touches its point (depth ~0)."""
+    env = d.envelope
+    sweep = np.linspace(-mesh.reach_angle(d), mesh.reach_angle(d), n_sweep)
+    pts = pts * np.array([1.0, 1.0, d.hand])  # the right-hand model's frame
+    depth = np.full(len(pts), -np.inf)
+    for k in range(d.z1):
+        c, s = math.cos(2 * math.pi * k / d.z1), math.sin(2 * math.pi * k / d.z1)
+        turned = np.stack([c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1],
+                           pts[:, 2]], -1)  # into the frame of start k
+        q = _roller_frame(env, turned[None], sweep[:, None] / env.i21, sweep[:, None])
+        on_roller = (q[..., 2] >= d.u_min) & (q[..., 2] <= d.u_max)
+        depth = np.maximum(depth, np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]),
+                                           -np.inf).max(0))
+    return depth
+
+
 def test_no_working_flank_point_is_cut_away_by_the_roller_elsewhere(sample_design):
-    """Second method for 'no undercut': sweep the physical roller body over the whole mesh and
-    check that no active flank point ever lies inside it (beyond 1e-6 mm)."""
-    d, env = sample_design, sample_design.envelope
-    zone = mesh.working_zone(d, n_phi2=61, n_u=15)
-    sweep = np.linspace(-mesh.reach_angle(d), mesh.reach_angle(d), 4001)
+    """No undercut: no active flank point ever lies inside the roller (beyond 1e-6 mm)."""
+    zone = mesh.working_zone(sample_design, n_phi2=61, n_u=15)
     for flank in "AB":
         pts = zone.points[flank][zone.active[flank]]
-        q = _roller_frame(env, pts[None], sweep[:, None] / env.i21, sweep[:, None])
-        on_roller = (q[..., 2] >= d.u_min) & (q[..., 2] <= d.u_max)
-        depth = np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]), -np.inf)
-        assert depth.max() < 1e-6
+        assert _deepest_roller_intrusion(sample_design, pts).max() < 1e-6
+
+
+CUT_THROUGH = dict(centre_distance=131.174, worm_starts=3, roller_count=32, roller_radius=9.774,
+                   throat_coefficient=0.153, hand="left")  # found by the random-design run
+
+
+def test_worm_ends_before_the_neighbouring_pass_cuts_through_the_thread_below_the_tip():
+    """Three starts, R / a = 0.075: near the worm ends a roller of the next start cuts into the
+    flank below the tip although the tip land is wide. The worm must end before that: every
+    working flank point of the resolved worm stays outside every roller position, while the
+    61 mm worm the tip-land rule alone allowed has points cut by over 0.1 mm."""
+    from rollerworm.geometry.errors import DesignError
+    from rollerworm.geometry.params import params_from_mapping
+
+    d = resolve(params_from_mapping(CUT_THROUGH))
+    assert limits.min_tip_land(d.with_length(61.0)) > d.min_thread_land
+    for design, worst in ((d, None), (d.with_length(61.0), 0.1)):
+        zone = mesh.working_zone(design, n_phi2=241, n_u=21)
+        pts = np.concatenate([zone.points[f][zone.active[f]] for f in "AB"])
+        depth = _deepest_roller_intrusion(design, pts, n_sweep=2001)
+        if worst is None:
+            assert depth.max() < 1e-6
+        else:
+            assert depth.max() > worst
+    with pytest.raises(DesignError) as err:
+        resolve(params_from_mapping(dict(CUT_THROUGH, worm_length=61.0), {"worm_length"}))
+    assert err.value.parameter == "worm_length" and "cut through" in str(err.value)
 
 
 def test_thread_land_of_sample_matches_pitch_minus_groove_width_at_centre(sample_design):

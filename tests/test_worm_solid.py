@@ -173,7 +173,7 @@ def test_rollers_do_not_penetrate_the_worm(name):
 
 def test_groove_bottom_radius_is_the_virtual_roller_end(sample):
     # the chord of the end disk sweeps the cylinder rho = u_end: the smallest groove radius
-    from rollerworm.cad.worm import END_MARGIN
+    from rollerworm.geometry.limits import END_MARGIN
 
     _, design, model = sample
     assert model.worm_solid.bottom_min_radius == pytest.approx(
