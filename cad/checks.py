@@ -45,7 +45,12 @@ def self_intersects(shape) -> bool:
     return bool(checker.HasErrors())
 
 
-def tessellate(shape, tolerance: float = 0.01, angular: float = 0.2):
+# rad. Coarser lets BRepMesh miss the linear deflection: at 0.5 a triangle of the sample worm
+# meshed at 0.005 mm lay 0.0106 mm off the B-rep; at 0.1 a large worm meshes 7x slower
+ANGULAR_DEFLECTION = 0.2
+
+
+def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTION):
     """Triangulate a shape; vertices welded where faces share edge nodes.
 
     Args:
@@ -77,7 +82,33 @@ def tessellate(shape, tolerance: float = 0.01, angular: float = 0.2):
     uniq, inverse = np.unique(np.round(v, 9), axis=0, return_inverse=True)
     t = inverse.reshape(-1)[np.concatenate(tris)]
     t = t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
-    return uniq, t
+    return uniq, drop_cancelling_pairs(t)
+
+
+def drop_cancelling_pairs(triangles: np.ndarray) -> np.ndarray:
+    """Remove pairs of triangles on the same three vertices with opposite winding.
+
+    At a sharp wedge edge (the groove leaving the end face at ~11 deg) BRepMesh can give both
+    faces the same ear between three consecutive edge nodes: a zero-volume pocket whose chord
+    is then an edge of four triangles, so the mesh is not watertight. Dropping the pair moves
+    no vertex and leaves the enclosed volume unchanged.
+
+    Args:
+        triangles: (m, 3) vertex indices.
+
+    Returns:
+        The triangles without such pairs.
+    """
+    t = np.asarray(triangles)
+    if len(t) == 0:
+        return t
+    start = np.argmin(t, axis=1)[:, None]
+    rotated = np.take_along_axis(t, (start + np.arange(3)) % 3, axis=1)  # smallest index first
+    _, group, count = np.unique(np.sort(t, axis=1), axis=0, return_inverse=True,
+                                return_counts=True)
+    group = group.reshape(-1)
+    reversed_ = np.bincount(group, weights=rotated[:, 1] > rotated[:, 2], minlength=len(count))
+    return t[~((count == 2) & (reversed_ == 1))[group]]
 
 
 def mesh_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:

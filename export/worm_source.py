@@ -80,8 +80,7 @@ def _from_shape(shape, tol: float, source: str) -> WormMesh:
 
     # absolute deflection: cadquery's Shape.tessellate meshes with a *relative* deflection,
     # which left 1-2 mm triangles 15 um off a worm flank at tol / 2 = 5 um
-    verts, tris = tessellate(shape.wrapped if isinstance(shape, cq.Shape) else shape,
-                             tol / 2, 0.1)
+    verts, tris = tessellate(shape.wrapped if isinstance(shape, cq.Shape) else shape, tol / 2)
     return _from_arrays(verts, tris, source)
 
 

@@ -151,7 +151,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
             failed.append(f"STEP round trip: {len(back)} solids, volume "
                           f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
         stage = _lap(figures, "step", stage)
-        write_stl(Path(tmp) / "worm.stl", *checks.tessellate(shape, STL_TOLERANCE_MM, 0.1))
+        write_stl(Path(tmp) / "worm.stl", *checks.tessellate(shape, STL_TOLERANCE_MM))
         mesh = trimesh.load(str(Path(tmp) / "worm.stl"))
         figures["stl_watertight"] = bool(mesh.is_watertight)
         figures["stl_volume_mm3"] = float(mesh.volume)

@@ -117,3 +117,22 @@ def test_stl_stays_watertight_when_float32_merges_close_vertices(tmp_path):
     back = trimesh.load(tmp_path / "box.stl")
     assert back.is_watertight
     assert back.volume == pytest.approx(1e6, rel=1e-6)
+
+
+def test_tessellation_drops_a_doubled_ear_but_keeps_the_closed_mesh():
+    """A triangle meshed by both faces of a sharp edge, wound both ways, makes the edge a
+    4-triangle edge (random design a = 121.06, Z1 = 2); the pair is dropped, nothing else."""
+    import trimesh
+
+    from rollerworm.cad.checks import drop_cancelling_pairs
+
+    box = trimesh.creation.box(extents=(10.0, 20.0, 30.0))
+    x, y = box.faces[0, :2]
+    w = next(k for k in range(8) if not np.any(np.all(np.isin(box.faces, [x, y, k]), axis=1)))
+    doubled = np.vstack([box.faces, [[x, y, w]], [[x, w, y]]])  # on the existing edge x-y
+    assert not trimesh.Trimesh(box.vertices, doubled, process=False).is_watertight
+    kept = drop_cancelling_pairs(doubled)
+    assert len(kept) == len(box.faces)
+    assert sorted(map(tuple, np.sort(kept, 1))) == sorted(map(tuple, np.sort(box.faces, 1)))
+    back = trimesh.Trimesh(box.vertices, kept, process=False)
+    assert back.is_watertight and back.volume == pytest.approx(6000.0, rel=1e-12)
