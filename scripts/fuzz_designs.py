@@ -54,9 +54,11 @@ DEFAULT_TIMEOUT_S = 300.0
 FLANK_POINTS = 300  # random analytic points per flank measured for the deviation
 MAX_DEVIATION_MM = 1e-3
 CHECK_STEPS = 24  # mesh-cycle steps of the interference / backlash check per design
-# check tolerance: its tessellation (tol / 2) is the STL's, which OCCT then reuses; the 0.01 mm
-# default would mesh a large worm into millions of triangles (minutes per design)
-STL_TOLERANCE_MM = 0.01  # as `rollerworm build`; 0.005 mm takes minutes on a large worm
+# STL and check meshes: 0.05 mm (a fine 3D-printing tolerance) and a check at 0.1 mm that reuses
+# that triangulation (OCCT keeps it). At `rollerworm build`'s 0.01 mm a 250 mm worm spends
+# ~3 min meshing, which made the 300-design run take hours; the flank's accuracy is measured
+# at 1 um by the random analytic points, and the five samples' tests use 0.01 mm.
+STL_TOLERANCE_MM = 0.05
 CHECK_TOLERANCE_MM = 2 * STL_TOLERANCE_MM
 VOLUME_REL = {"step": 1e-6, "stl": 1e-3}
 

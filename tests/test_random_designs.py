@@ -35,11 +35,12 @@ _spec.loader.exec_module(fuzz)
 
 EXAMPLES = int(os.environ.get("ROLLERWORM_FUZZ_EXAMPLES", "10"))
 
-# Opt-in: a random design takes from seconds (refused) to several minutes (a large three-start
-# worm tessellated at 0.005 mm for the check), too long for the default run. ROLLERWORM_FUZZ=1.
-pytestmark = pytest.mark.skipif(not os.environ.get("ROLLERWORM_FUZZ"),
-                                reason="opt-in (ROLLERWORM_FUZZ=1): random-design property test, "
-                                       "seconds to minutes per design")
+# Opt-in: a random design takes from seconds (refused) to a few minutes (a 250 mm worm meshed
+# at 0.01 mm), too long for the default run. ROLLERWORM_FUZZ=1. CI runs the first 20 designs
+# of the long run (.ci/run).
+opt_in = pytest.mark.skipif(not os.environ.get("ROLLERWORM_FUZZ"),
+                            reason="opt-in (ROLLERWORM_FUZZ=1): random-design property test, "
+                                   "seconds to minutes per design")
 TIMEOUT_S = float(os.environ.get("ROLLERWORM_FUZZ_TIMEOUT", "150"))
 FLANK_POINTS = 150  # per flank; the long run uses fuzz.FLANK_POINTS
 
@@ -60,6 +61,7 @@ PAPER = dict(centre_distance=75.0, worm_starts=1, roller_count=20, roller_radius
 CROWDED = {**PAPER, "roller_count": 60, "roller_radius": 11.25}
 
 
+@opt_in
 @settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
           phases=[Phase.explicit, Phase.generate],  # no shrinking: each case is a process
           suppress_health_check=list(HealthCheck))
