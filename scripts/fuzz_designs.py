@@ -4,8 +4,8 @@ Every case runs in its own Python process with a timeout. A case is
 
 * **built**: the design resolves, the B-rep worm builds and passes the CAD checks of
   :mod:`rollerworm.cad.checks` (one solid, valid, STEP volume round trip, B-rep volume within
-  0.1 % of a watertight STL, flank within 1 um of random analytic points of eq. (22), no
-  self-intersection by BOPAlgo_CheckerSI) and ``rollerworm check`` over a mesh cycle
+  deflection x area of a watertight STL, flank within 1 um of random analytic points of
+  eq. (22), optionally no self-intersection by BOPAlgo_CheckerSI) and ``rollerworm check`` over a mesh cycle
   (no roller, pin or wheel penetrates, backlash under the default limit);
 * **refused**: :func:`~rollerworm.geometry.design.resolve` or the worm construction raises
   :class:`~rollerworm.geometry.errors.DesignError` with a reason;
@@ -60,7 +60,7 @@ CHECK_STEPS = 24  # mesh-cycle steps of the interference / backlash check per de
 # at 1 um by the random analytic points, and the five samples' tests use 0.01 mm.
 STL_TOLERANCE_MM = 0.05
 CHECK_TOLERANCE_MM = 2 * STL_TOLERANCE_MM
-VOLUME_REL = {"step": 1e-6, "stl": 1e-3}
+STEP_VOLUME_REL = 1e-6
 
 
 def max_roller_radius(a: float, z2: int) -> float:
@@ -149,7 +149,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         back = cq.importers.importStep(str(Path(tmp) / "worm.step")).solids().vals()
         figures["step_volume_mm3"] = sum(sf.volume(s.wrapped) for s in back)
         if len(back) != 1 or not math.isclose(figures["step_volume_mm3"], volume,
-                                              rel_tol=VOLUME_REL["step"]):
+                                              rel_tol=STEP_VOLUME_REL):
             failed.append(f"STEP round trip: {len(back)} solids, volume "
                           f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
         stage = _lap(figures, "step", stage)
@@ -159,8 +159,13 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         figures["stl_volume_mm3"] = float(mesh.volume)
         if not mesh.is_watertight:
             failed.append("STL not watertight")
-        if not math.isclose(mesh.volume, volume, rel_tol=VOLUME_REL["stl"]):
-            failed.append(f"STL volume {mesh.volume:.6g} vs B-rep {volume:.6g} mm^3")
+        # every mesh point lies within the deflection of the faces, so the volumes differ by
+        # at most deflection x area (0.1 % at 0.01 mm would not hold at 0.05 mm: small grooves
+        # have much area per volume)
+        bound = figures["stl_volume_bound_mm3"] = STL_TOLERANCE_MM * sf.area(shape)
+        if not abs(mesh.volume - volume) <= bound:
+            failed.append(f"STL volume {mesh.volume:.6g} vs B-rep {volume:.6g} mm^3, more than "
+                          f"deflection x area = {bound:.4g} mm^3 apart")
         stage = _lap(figures, "stl", stage)
     dev = figures["max_flank_deviation_mm"] = checks.max_flank_deviation(
         design, shape, flank_points, seed)
