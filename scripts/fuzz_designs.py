@@ -3,10 +3,11 @@
 Every case runs in its own Python process with a timeout. A case is
 
 * **built**: the design resolves, the B-rep worm builds and passes the CAD checks of
-  :mod:`rollerworm.cad.checks` (one solid, valid, STEP volume round trip, B-rep volume within
-  deflection x area of a watertight STL, flank within 1 um of random analytic points of
-  eq. (22), optionally no self-intersection by BOPAlgo_CheckerSI) and ``rollerworm check`` over a mesh cycle
-  (no roller, pin or wheel penetrates, backlash under the default limit);
+  :mod:`rollerworm.cad.checks` (one solid, valid, STEP volume round trip within
+  1e-4 mm x area, B-rep volume within deflection x area of a watertight STL, flank within
+  1 um of random analytic points of eq. (22), optionally no self-intersection by
+  BOPAlgo_CheckerSI) and ``rollerworm check`` over a mesh cycle (no roller, pin or wheel
+  penetrates, backlash under the default limit);
 * **refused**: :func:`~rollerworm.geometry.design.resolve` or the worm construction raises
   :class:`~rollerworm.geometry.errors.DesignError` with a reason;
 * **failed**: a CAD check fails, or any other exception / crash;
@@ -60,7 +61,7 @@ CHECK_STEPS = 24  # mesh-cycle steps of the interference / backlash check per de
 # at 1 um by the random analytic points, and the five samples' tests use 0.01 mm.
 STL_TOLERANCE_MM = 0.05
 CHECK_TOLERANCE_MM = 2 * STL_TOLERANCE_MM
-STEP_VOLUME_REL = 1e-6
+STEP_SHIFT_MM = 1e-4  # mean face shift allowed through STEP: a tenth of the 1 um flank limit
 
 
 def max_roller_radius(a: float, z2: int) -> float:
@@ -148,8 +149,10 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         write_step_shape(Path(tmp) / "worm.step", shape, "worm")
         back = cq.importers.importStep(str(Path(tmp) / "worm.step")).solids().vals()
         figures["step_volume_mm3"] = sum(sf.volume(s.wrapped) for s in back)
-        if len(back) != 1 or not math.isclose(figures["step_volume_mm3"], volume,
-                                              rel_tol=STEP_VOLUME_REL):
+        # scale-free like the STL bound: the re-read faces may move by STEP_SHIFT_MM on
+        # average (a 2 mm roller on a 1e6 mm^3 worm: 1.02e-6 relative, 1.6e-5 mm mean shift)
+        step_bound = figures["step_volume_bound_mm3"] = STEP_SHIFT_MM * sf.area(shape)
+        if len(back) != 1 or not abs(figures["step_volume_mm3"] - volume) <= step_bound:
             failed.append(f"STEP round trip: {len(back)} solids, volume "
                           f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
         stage = _lap(figures, "step", stage)

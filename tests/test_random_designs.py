@@ -4,10 +4,10 @@ Property (issue 6): for ``a`` 40..200 mm, ``Z1`` 1..3, ``Z2`` 15..60, ``R`` 0.3.
 largest radius the wheel holds (``2 a sin(pi/Z2) / 2.2``), ``k1`` 0.1..0.5, either hand and
 either layout, a design either
 
-* resolves and builds a worm that is one valid solid, keeps its volume through STEP, matches
-  a watertight STL's volume within deflection x area, lies within 1 um of random analytic flank points
-  of eq. (22) (the checks of :mod:`rollerworm.cad.checks`) and passes ``check`` over a mesh
-  cycle, or
+* resolves and builds a worm that is one valid solid, keeps its volume through STEP (within
+  1e-4 mm x area), matches a watertight STL's volume within deflection x area, lies within
+  1 um of random analytic flank points of eq. (22) (the checks of
+  :mod:`rollerworm.cad.checks`) and passes ``check`` over a mesh cycle, or
 * is refused with a :class:`~rollerworm.geometry.errors.DesignError` that gives a reason.
 
 Each design runs in its own process with a timeout, so a hang fails the test instead of
@@ -85,7 +85,7 @@ def test_random_design_builds_a_sound_worm_or_is_refused_with_a_reason(values):
             assert r["parameter"] in r["reason"]
         return
     assert r["solids"] == 1 and r["valid"]
-    assert r["step_volume_mm3"] == pytest.approx(r["volume_mm3"], rel=1e-6)
+    assert abs(r["step_volume_mm3"] - r["volume_mm3"]) <= r["step_volume_bound_mm3"]
     assert r["stl_watertight"]
     assert abs(r["stl_volume_mm3"] - r["volume_mm3"]) <= r["stl_volume_bound_mm3"]
     assert r["max_flank_deviation_mm"] <= 1e-3
