@@ -24,7 +24,7 @@ from OCP.TopoDS import TopoDS
 from OCP.TopTools import TopTools_ListOfShape
 
 from ..geometry.design import Design
-from ..geometry.envelope import FLANKS
+from ..geometry.envelope import FLANKS, turned_about_axis
 from ..geometry.mesh import active_mask
 from .surfaces import subshapes
 
@@ -146,10 +146,7 @@ def random_flank_points(design: Design, n: int, seed: int = 0):
             p = env.flank_points(u, phi1, flank)
             keep = active_mask(design, p, flank, u) & ~_in_chamfer(design, p, flank)
             p = p[keep][: n - got]
-            k = rng.integers(0, design.z1, len(p))
-            ang = 2 * np.pi * k / design.z1
-            c, s = np.cos(ang), np.sin(ang)
-            p = np.stack([c * p[:, 0] - s * p[:, 1], s * p[:, 0] + c * p[:, 1], p[:, 2]], -1)
+            p = turned_about_axis(p, 2 * np.pi * rng.integers(0, design.z1, len(p)) / design.z1)
             pts.append(p)
             labels += [flank] * len(p)
             got += len(p)

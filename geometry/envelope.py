@@ -28,6 +28,14 @@ import numpy as np
 FLANKS = ("A", "B")
 
 
+def turned_about_axis(points, angle):
+    """Points (..., 3) turned by ``angle`` (rad, broadcast against ``points[..., 0]``) about z."""
+    points = np.asarray(points, dtype=float)
+    c, s = np.cos(angle), np.sin(angle)
+    x, y = points[..., 0], points[..., 1]
+    return np.stack([c * x - s * y, s * x + c * y, points[..., 2]], axis=-1)
+
+
 def _flank_offset(flank: str) -> float:
     if flank not in FLANKS:
         raise ValueError(f"flank must be 'A' or 'B', got {flank!r}")

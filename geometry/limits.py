@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from .design import Design, describe_value
-from .envelope import FLANKS
+from .envelope import FLANKS, turned_about_axis
 from .errors import DesignError
 from .mesh import reach_angle, working_zone
 
@@ -279,10 +279,7 @@ def _thread_cut_through(design: Design, zone, n_phi2: int = 721, step: int = 4) 
         own_phi2 = zone.phi2[::step]
         gap = np.full(pts.shape[:2], np.inf)
         for k in range(design.z1):
-            ang = -2 * np.pi * k / design.z1
-            c, s = math.cos(ang), math.sin(ang)
-            q = np.stack([c * pts[..., 0] - s * pts[..., 1], s * pts[..., 0] + c * pts[..., 1],
-                          pts[..., 2]], -1)
+            q = turned_about_axis(pts, -2 * np.pi * k / design.z1)  # into start k's frame
             for i in range(len(q)):  # one row of points against every roller position
                 r = q[i][:, None, :] - origin[None]
                 t = np.einsum("npi,pi->np", r, axis)

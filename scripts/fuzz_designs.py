@@ -144,6 +144,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
     if not figures["valid"]:
         failed.append("BRepCheck invalid")
     volume = figures["volume_mm3"] = sf.volume(shape)
+    area = sf.area(shape)
     stage = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         write_step_shape(Path(tmp) / "worm.step", shape, "worm")
@@ -151,10 +152,11 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         figures["step_volume_mm3"] = sum(sf.volume(s.wrapped) for s in back)
         # scale-free like the STL bound: the re-read faces may move by STEP_SHIFT_MM on
         # average (a 2 mm roller on a 1e6 mm^3 worm: 1.02e-6 relative, 1.6e-5 mm mean shift)
-        step_bound = figures["step_volume_bound_mm3"] = STEP_SHIFT_MM * sf.area(shape)
+        step_bound = figures["step_volume_bound_mm3"] = STEP_SHIFT_MM * area
         if len(back) != 1 or not abs(figures["step_volume_mm3"] - volume) <= step_bound:
             failed.append(f"STEP round trip: {len(back)} solids, volume "
-                          f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3")
+                          f"{figures['step_volume_mm3']:.6g} vs {volume:.6g} mm^3, more than "
+                          f"{STEP_SHIFT_MM:g} mm x area = {step_bound:.4g} mm^3 apart")
         stage = _lap(figures, "step", stage)
         write_stl(Path(tmp) / "worm.stl", *checks.tessellate(shape, STL_TOLERANCE_MM))
         mesh = trimesh.load(str(Path(tmp) / "worm.stl"))
@@ -165,7 +167,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         # every mesh point lies within the deflection of the faces, so the volumes differ by
         # at most deflection x area (0.1 % at 0.01 mm would not hold at 0.05 mm: small grooves
         # have much area per volume)
-        bound = figures["stl_volume_bound_mm3"] = STL_TOLERANCE_MM * sf.area(shape)
+        bound = figures["stl_volume_bound_mm3"] = STL_TOLERANCE_MM * area
         if not abs(mesh.volume - volume) <= bound:
             failed.append(f"STL volume {mesh.volume:.6g} vs B-rep {volume:.6g} mm^3, more than "
                           f"deflection x area = {bound:.4g} mm^3 apart")
@@ -174,7 +176,7 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         design, shape, flank_points, seed)
     if not dev <= MAX_DEVIATION_MM:
         failed.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
-    stage = _lap(figures, "deviation", stage)
+    _lap(figures, "deviation", stage)
     if self_intersection:
         figures["self_intersects"] = checks.self_intersects(shape)
         if figures["self_intersects"]:

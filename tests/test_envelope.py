@@ -131,3 +131,14 @@ def test_left_hand_is_mirror_image_of_right_hand():
     u, _, phi1 = _random_contacts(right, n=100, seed=6)
     pr, pl = right.flank_points(u, phi1, "B"), left.flank_points(u, phi1, "B")
     assert np.allclose(pl, pr * [1, 1, -1])
+
+
+def test_turning_about_the_axis_is_a_rotation_of_the_x_y_plane():
+    from rollerworm.geometry.envelope import turned_about_axis
+
+    p = np.array([[1.0, 0.0, 5.0], [0.0, 2.0, -1.0]])
+    assert np.allclose(turned_about_axis(p, np.pi / 2), [[0.0, 1.0, 5.0], [-2.0, 0.0, -1.0]])
+    assert np.allclose(turned_about_axis(p, np.array([np.pi, -np.pi / 2])),
+                       [[-1.0, 0.0, 5.0], [2.0, 0.0, -1.0]])
+    back = turned_about_axis(turned_about_axis(p, 0.7), -0.7)
+    assert np.allclose(back, p, atol=1e-15)
