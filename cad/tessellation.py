@@ -7,14 +7,18 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
+
 import numpy as np
 from OCP.BRep import BRep_Tool
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
+from OCP.StlAPI import StlAPI_Writer
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS
 
-from ..geometry.triangles import drop_cancelling_pairs, unique_rows
+from ..geometry.triangles import drop_cancelling_pairs, open_edge_count, unique_rows, welded
 from .assembly import matrix
 from .surfaces import subshapes
 
@@ -27,6 +31,12 @@ def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTI
                parallel: bool = True):
     """Triangulate a shape; vertices welded where faces share edge nodes.
 
+    The triangles leave OCCT through its binary STL writer (one C++ loop; reading the nodes
+    one OCP call each took 0.6 s of the 5 um worm's 2.2 s), so the vertices are float32 values
+    (4e-6 mm resolution at 50 mm); they are welded by their coordinates, as an STL reader
+    does. Where the welded mesh is not closed (two nodes of a sliver closer than float32
+    resolution become one, or a face has no triangles), the nodes are read exactly instead.
+
     Args:
         shape: Any shape with faces.
         tolerance: Linear deflection, mm.
@@ -38,6 +48,46 @@ def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTI
         (vertices (n, 3) float, triangles (m, 3) int) with outward winding.
     """
     BRepMesh_IncrementalMesh(shape, tolerance, False, angular, parallel)
+    corners = _stl_corners(shape)
+    if corners is not None:
+        # as the exact path: a 1e-9 mm grid, so a node at 1e-14 and one at 1e-15 are one
+        v, t = welded(np.round(corners.astype(np.float64), 9))
+        t = _cleaned(t)
+        if open_edge_count(t) == 0:
+            return v, t
+    return _exact_nodes(shape)
+
+
+def _cleaned(t: np.ndarray) -> np.ndarray:
+    """Triangles without repeated corners and without cancelling pairs."""
+    t = t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
+    return drop_cancelling_pairs(t)
+
+
+def _stl_corners(shape) -> np.ndarray | None:
+    """(m, 3, 3) float32 triangle corners of the shape's triangulation by OCCT's binary STL
+    writer (faces' orientation and location applied), or ``None`` if it writes nothing."""
+    scratch = "/dev/shm" if os.access("/dev/shm", os.W_OK) else None  # memory, not the disk
+    fd, path = tempfile.mkstemp(suffix=".stl", dir=scratch)
+    os.close(fd)
+    try:
+        writer = StlAPI_Writer()
+        writer.ASCIIMode = False
+        if not writer.Write(shape, path):
+            return None
+        raw = np.fromfile(path, np.uint8)
+    finally:
+        os.unlink(path)
+    if len(raw) < 84:
+        return None
+    n = int(raw[80:84].view("<u4")[0])
+    if n == 0 or len(raw) != 84 + 50 * n:  # record: normal, 3 corners (float32), attribute
+        return None
+    return raw[84:].reshape(n, 50)[:, 12:48].copy().view("<f4").reshape(n, 3, 3)
+
+
+def _exact_nodes(shape):
+    """:func:`tessellate`'s result from the nodes of each face, read one by one (float64)."""
     verts, tris, offset = [], [], 0
     for f in subshapes(shape, TopAbs_FACE):
         face = TopoDS.Face_s(f)
@@ -58,6 +108,4 @@ def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTI
     v = np.concatenate(verts)
     # edge nodes are shared exactly between neighbouring faces: weld identical coordinates
     uniq, inverse, _ = unique_rows(np.round(v, 9))
-    t = inverse[np.concatenate(tris)]
-    t = t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
-    return uniq, drop_cancelling_pairs(t)
+    return uniq, _cleaned(inverse[np.concatenate(tris)])

@@ -21,6 +21,7 @@ tolerance of the true worm. Angles are in the right-hand model (mirrored for a l
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,22 +39,19 @@ class CandidateVertices:
     ``u`` lies at worm radius ``>= u`` (``y_n = u``).
 
     Attributes:
-        r: Worm radius, mm.
-        psi: Polar angle in the worm frame, rad.
-        z: Axial coordinate in the worm frame, mm.
+        x, y, z: Coordinates in the worm frame, mm.
     """
 
-    r: np.ndarray
-    psi: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
     z: np.ndarray
 
     @classmethod
     def of(cls, vertices: np.ndarray, geom: WheelLayout, tol: float) -> "CandidateVertices":
-        """Select and convert the vertices (n, 3) of a worm mesh."""
-        r = np.hypot(vertices[:, 0], vertices[:, 1])
-        keep = r >= geom.u_min - tol
+        """Select the vertices (n, 3) of a worm mesh."""
+        keep = np.hypot(vertices[:, 0], vertices[:, 1]) >= geom.u_min - tol
         v = vertices[keep]
-        return cls(r[keep], np.arctan2(v[:, 1], v[:, 0]), v[:, 2].copy())
+        return cls(v[:, 0].copy(), v[:, 1].copy(), v[:, 2].copy())
 
 
 @dataclass(frozen=True)
@@ -79,16 +77,22 @@ class StepClearance:
     touching_z: np.ndarray
 
 
-def _wheel_coordinates(cand: CandidateVertices, design: Design, phi1: float, placement=None):
-    x_n = cand.r * np.cos(cand.psi - phi1)
-    u = cand.r * np.sin(cand.psi - phi1)
+def _wheel_coordinates(cand: CandidateVertices, design: Design, phi1: float,
+                       u_range: tuple[float, float], placement=None):
+    """``(rho, beta, u, keep)``: the candidates ``keep`` whose ``u`` lies in ``u_range`` (mm),
+    polar about the wheel axis. The worm is turned back by ``phi1`` (rad) as one rotation of
+    ``(x, y)``: ``x_n = r cos(psi - phi1)``, ``u = r sin(psi - phi1)``."""
+    c, s = math.cos(phi1), math.sin(phi1)
+    x_n = cand.x * c + cand.y * s
+    u = cand.y * c - cand.x * s
     z_n = design.hand * cand.z
     if placement is not None:  # assembly errors: the vertices relative to the nominal wheel
         x_n, u, z_n = np.moveaxis(placement.to_wheel(
             np.stack([x_n, u, z_n + placement.dz], axis=-1)), -1, 0)
-    x_m = design.a - x_n
-    y_m = z_n
-    return np.hypot(x_m, y_m), np.arctan2(y_m, x_m), u
+    keep = (u >= u_range[0]) & (u <= u_range[1])  # the rest is far from every wheel part
+    x_m = design.a - x_n[keep]
+    y_m = z_n[keep]
+    return np.hypot(x_m, y_m), np.arctan2(y_m, x_m), u[keep], keep
 
 
 def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, phi1: float,
@@ -109,10 +113,10 @@ def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, p
         The step's :class:`StepClearance`.
     """
     a, R, z2 = geom.a, geom.R, geom.z2
-    rho, beta, u = _wheel_coordinates(cand, design, phi1, placement)
-    near = (u >= geom.u_min - tol) & (u <= geom.back) & (rho >= geom.bore_radius - tol) \
-        & (rho <= geom.outer_radius + tol)
-    rho, beta, u, zw = rho[near], beta[near], u[near], cand.z[near]
+    rho, beta, u, keep = _wheel_coordinates(cand, design, phi1, (geom.u_min - tol, geom.back),
+                                            placement)
+    near = (rho >= geom.bore_radius - tol) & (rho <= geom.outer_radius + tol)
+    rho, beta, u, zw = rho[near], beta[near], u[near], cand.z[keep][near]
     pitch = 2 * np.pi / z2
     phi2_0 = float(design.envelope.wheel_angle(phi1, 0, z2)) + phase
     k = np.rint((beta - phi2_0) / pitch)

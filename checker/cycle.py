@@ -452,7 +452,7 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
             f["passive"][k] = int(np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
                                   + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0)))
         phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
-        mats = {j: roller_affine(design, p1, phi2_0 + j * pitch) for j in range(z2)}
+        mats = dict(enumerate(roller_affine(design, p1, phi2_0 + np.arange(z2) * pitch)))
         if placement is not None:
             mats = _misplaced(mats, placement, design, p1, phi2_0)
         placed = placed_parts(w.wedges, w.solids, mats, mats[0])

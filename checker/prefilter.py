@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 
 MARGIN = 1e-6  # mm added to every radius: round-off of the transforms, never fewer booleans
+_SLACK = 1e-9  # mm: the centroid ball's bound rejects nothing that round-off could let through
 _NEXT = np.array([1, 2, 0])
 
 
@@ -116,6 +117,9 @@ class WormTriangles:
 
     Attributes:
         tri: (n, 3, 3) vertex coordinates, worm frame, mm.
+        centre: (n, 3) centroids, mm.
+        spread: (n,) largest distance from a centroid to its triangle's vertices, mm: the
+            triangle lies in that ball about its centroid.
         r_max: Largest worm radius of the mesh, mm.
         z0, dz, nz: Grid origin, cell size and cell count along the worm axis, mm.
         npsi: Cells over the polar angle ``[0, 2 pi)``.
@@ -123,6 +127,8 @@ class WormTriangles:
     """
 
     tri: np.ndarray
+    centre: np.ndarray
+    spread: np.ndarray
     r_max: float
     z0: float
     dz: float
@@ -169,7 +175,9 @@ class WormTriangles:
         order = np.argsort(cells, kind="stable")
         start = np.searchsorted(cells[order], np.arange(nz * npsi + 1))
         r_max = float(r_all.max()) if len(r_all) else 0.0
-        return cls(tri, r_max, z0, float(dz), nz, npsi, start, owner[order])
+        centre = tri.mean(axis=1)
+        spread = np.linalg.norm(tri - centre[:, None, :], axis=2).max(axis=1)
+        return cls(tri, centre, spread, r_max, z0, float(dz), nz, npsi, start, owner[order])
 
     def near_box(self, box: np.ndarray) -> np.ndarray:
         """Ids of the triangles in the grid cells meeting the box ``[[min xyz], [max xyz]]``.
@@ -197,8 +205,12 @@ class WormTriangles:
 
     def local(self, ids: np.ndarray, mat: np.ndarray) -> np.ndarray:
         """Triangles ``ids`` in the frame of the rigid affine ``mat`` (3x4, frame -> worm)."""
-        rot, t = mat[:, :3], mat[:, 3]
-        return (self.tri[ids] - t) @ rot  # rot orthogonal: inverse = transpose
+        return _into_frame(self.tri[ids], mat)
+
+
+def _into_frame(points: np.ndarray, mat: np.ndarray) -> np.ndarray:
+    """Worm-frame points (..., 3) in the frame of the rigid affine ``mat`` (3x4, frame -> worm)."""
+    return (points - mat[:, 3]) @ mat[:, :3]  # orthogonal: the inverse is the transpose
 
 
 def _cylinder_box(mat: np.ndarray, radius: float, u0: float, u1: float) -> np.ndarray:
@@ -239,6 +251,13 @@ def flag_rollers(tris: WormTriangles, mats: dict, radii: dict, slabs: dict) -> d
         ids = np.flatnonzero(seen)
         seen[ids] = False
         hits = dict.fromkeys(radii, none)
+        if ids.size:
+            # cheap rejection on the ball about each centroid (most of a box's triangles lie
+            # wide of the cylinder); the survivors are tested exactly as before
+            c = _into_frame(tris.centre[ids], mat)
+            reach = tris.spread[ids] + _SLACK
+            ids = ids[(np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
+                      & (c[:, 2] + reach >= u_lo) & (c[:, 2] - reach <= u_hi)]
         if ids.size:
             loc = tris.local(ids, mat)
             zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)

@@ -82,17 +82,20 @@ def shrunk_bounds(wheel: WheelLayout, tol: float) -> dict:
                       wheel.back - tol)}
 
 
-def roller_affine(design: Design, phi1: float, phi2: float) -> np.ndarray:
+def roller_affine(design: Design, phi1: float, phi2) -> np.ndarray:
     """Affine 3x4 matrix mapping roller-frame points of a roller at ``phi2`` into the worm frame.
 
     Args:
         design: The drive (its envelope gives the kinematics, eq. 22).
         phi1: Worm angle, rad.
-        phi2: Wheel angle of the roller (right-hand model), rad.
+        phi2: Wheel angle of the roller (right-hand model), rad; an array (n,) of them gives
+            the (n, 3, 4) matrices of n rollers at once.
 
     Returns:
         ``[A | t]`` with ``r1 = A p0 + t``.
     """
     basis = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
-    pts = design.envelope.to_worm(basis, phi1, phi2)
-    return np.column_stack([pts[1] - pts[0], pts[2] - pts[0], pts[3] - pts[0], pts[0]])
+    phi2 = np.asarray(phi2, dtype=float)
+    pts = design.envelope.to_worm(basis, phi1, phi2[..., None])  # (..., 4, 3)
+    return np.stack([pts[..., 1, :] - pts[..., 0, :], pts[..., 2, :] - pts[..., 0, :],
+                     pts[..., 3, :] - pts[..., 0, :], pts[..., 0, :]], axis=-1)

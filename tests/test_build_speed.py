@@ -191,7 +191,8 @@ def test_face_distances_equal_occts_exact_distances():
 
 def test_turned_roller_and_pin_meshes_lie_on_their_own_solids():
     """Every vertex of the turned copies of roller 1's and pin 1's mesh lies on the B-rep of
-    its own roller / pin (distance < 1e-9 mm), and each mesh encloses its part's volume."""
+    its own roller / pin (to float32 resolution: the nodes leave OCCT as float32), and each
+    mesh encloses its part's volume."""
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
     from OCP.gp import gp_Pnt
@@ -208,7 +209,8 @@ def test_turned_roller_and_pin_meshes_lie_on_their_own_solids():
         worst = max(BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, p)))
                                                .Vertex(), shapes[name]).Value()
                     for p in v[::max(1, len(v) // 40)])
-        assert worst < 1e-9, name
+        # a wrong turn would put them millimetres off
+        assert worst < 2 * np.spacing(np.float32(np.abs(v).max())), name
         # a closed mesh within 0.01 mm of the faces: volume within 0.01 mm x area
         assert abs(mesh_volume(v, t) - sf.volume(shapes[name])) <= 0.01 * sf.area(shapes[name])
 

@@ -150,6 +150,7 @@ def test_cli_exit_codes_and_json(worm_for, capsys):
     assert main(["check", str(SAMPLE), "--worm", "missing.stl"]) == 2
 
 
+@pytest.mark.proof  # 400 exact distances to the B-rep (~11 s)
 def test_step_worm_is_tessellated_within_half_the_tolerance(worm_for):
     from rollerworm.cad.audit import distances_to_faces
     from rollerworm.cad.step_io import step_solids
@@ -168,6 +169,7 @@ def test_step_worm_is_tessellated_within_half_the_tolerance(worm_for):
     assert np.median(dist) > 1e-5  # the mesh is no finer than asked: the measure can fail
 
 
+@pytest.mark.proof  # a second design's worm built and checked (~9 s)
 def test_small_drive_worm_clears_its_rollers_over_the_cycle(worm_for):
     # a = 40, R = 2.27: before the length rule counted the roller-end undercut, this worm was
     # 42.9 mm long and its roller ends penetrated it by 0.26 mm at phi2 ~ 31 deg
@@ -178,6 +180,7 @@ def test_small_drive_worm_clears_its_rollers_over_the_cycle(worm_for):
     assert result.penetration_mm < 1e-4 and result.volume_mm3 == 0.0
 
 
+@pytest.mark.proof  # the worm built in-process and tessellated (~13 s)
 def test_api_builds_the_design_worm_when_no_worm_is_given():
     import rollerworm
 

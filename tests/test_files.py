@@ -118,6 +118,7 @@ def test_complete_step_file_passes_the_trailer_check(tmp_path, monkeypatch):
     assert not step_complete(tmp_path / "cut.step")
 
 
+@pytest.mark.proof  # a whole build into a small tmpfs (~13 s); the simulated one stays default
 @pytest.mark.skipif(os.geteuid() != 0 or shutil.which("mount") is None,
                     reason="mounting a tmpfs needs root (CI runs as root)")
 def test_build_on_a_real_full_filesystem(tmp_path, capsys):

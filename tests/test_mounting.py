@@ -107,6 +107,7 @@ def test_set_screw_hole_is_drilled_from_the_bore_to_the_groove_bottom():
     assert plain - drilled == pytest.approx(expected, rel=1e-5)
 
 
+@pytest.mark.proof  # a whole worm audit with STEP and STL copies (~8 s)
 def test_set_screw_worm_passes_the_worm_audit():
     # the hole must break no flank: the analytic flank points stay on the faces, and the
     # STEP and STL copies hold one closed solid

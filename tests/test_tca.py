@@ -513,7 +513,7 @@ def test_check_places_its_parts_where_tca_puts_the_rollers(hand):
     moved = nominal @ err[:, :3].T + err[:, 3]
     # where the checker sees the moved points relative to the nominal wheel ...
     cand = CandidateVertices.of(moved, WheelLayout.of(design), 1e3)
-    rho, beta, height = _wheel_coordinates(cand, design, phi1, placement)
+    rho, beta, height, _ = _wheel_coordinates(cand, design, phi1, (-np.inf, np.inf), placement)
     # ... is where the nominal points are: polar about the wheel axis, height along it
     n = turned_about_axis(nominal, -phi1)
     x_m, y_m = design.a - n[:, 0], design.hand * n[:, 2]

@@ -96,8 +96,10 @@ def test_groove_reaches_below_the_roller_end_and_above_the_tip(sample):
     # the groove bottom is below the roller's free end, and the worm is no wider than the tip
     assert model.worm_solid.bottom_min_radius < design.u_min
     v, _ = tessellate(model.worm_solid.shape, 0.005, 0.1)  # nodes lie on the faces
-    assert np.hypot(v[:, 0], v[:, 1]).max() <= design.tip_radius + 1e-6
-    assert v[:, 2].max() - v[:, 2].min() == pytest.approx(design.worm_length, abs=1e-6)
+    # to float32 resolution: the nodes leave OCCT through its STL writer
+    eps = 2 * float(np.spacing(np.float32(max(design.tip_radius, design.worm_length / 2))))
+    assert np.hypot(v[:, 0], v[:, 1]).max() <= design.tip_radius + eps
+    assert v[:, 2].max() - v[:, 2].min() == pytest.approx(design.worm_length, abs=eps)
 
 
 def _boundary_samples(shape, n=300, seed=3):
