@@ -140,6 +140,8 @@ class CheckResult:
             so; else empty.
         clearance_play_arcsec: Range of the play the design's print clearance opens
             (:func:`clearance_play_arcsec`); ``(0, 0)`` for a machined worm.
+        assembly_errors: The assembly errors the wheel was placed with, name -> value in the
+            unit of :class:`~rollerworm.contact.errors.AssemblyErrors` (all zero: nominal).
     """
 
     passed: bool
@@ -169,6 +171,7 @@ class CheckResult:
     worm_source: str = field(default="")
     hint: str = field(default="")
     clearance_play_arcsec: tuple[float, float] = field(default=(0.0, 0.0))
+    assembly_errors: dict = field(default_factory=dict)
 
     def failures(self) -> list[Finding]:
         """Findings that make the check fail, worst first per criterion."""
@@ -231,6 +234,7 @@ class CheckResult:
                     tolerance_mm=self.tolerance_mm, phase_error_arcsec=self.phase_error_arcsec,
                     worm_source=self.worm_source, hint=self.hint or None,
                     clearance_play_arcsec=list(self.clearance_play_arcsec),
+                    assembly_errors=dict(self.assembly_errors),
                     worst_penetration=finding(self.worst_penetration),
                     worst_volume=finding(self.worst_volume),
                     worst_backlash=finding(self.worst_backlash), steps=steps)
@@ -370,7 +374,8 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
     errors = errors_from_mapping(errors)
     wheel = replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
     setup = _Worm.of(mesh, wheel, tolerance, prefilter, _reach(errors, wheel))
-    result = _cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors)
+    result = replace(_cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress,
+                            errors), assembly_errors=errors.as_dict())
     if result.interference:
         # the mirror image has the same dimensions (the rules are symmetric): no re-resolve
         other = replace(design, hand=-design.hand,

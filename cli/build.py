@@ -40,7 +40,8 @@ def formats_option(text: str) -> set[str]:
 
 
 def run(args, params) -> int:
-    """``rollerworm build``: write the solids and the report into ``--out``."""
+    """``rollerworm build``: write the solids and the report into ``--out``; 0 when the worm
+    passes its audit (:func:`rollerworm.cad.audit.audit_worm`), 1 when it does not."""
     # every option is checked before anything is created or removed
     chosen = formats_option(args.formats)
     tolerance = number_option(args.stl_tolerance, "--stl-tolerance", 0.0, 10.0, lo_open=True,
@@ -67,4 +68,10 @@ def run(args, params) -> int:
               f"{report['timings']['total_s']:.1f} s (worm {report['worm_volume_mm3']:.1f} mm^3, "
               f"{report['worm_face_count']} faces, flank deviation "
               f"{report['max_flank_deviation_mm'] * 1000:.3f} um)")
+    audit = report["worm_audit"]
+    if not audit["passed"]:
+        # the files stay for inspection; report.json says what failed
+        print(f"rollerworm build: FAIL worm audit: {'; '.join(audit['failures'])} "
+              f"(report.json worm_audit)", file=sys.stderr)
+        return 1
     return 0

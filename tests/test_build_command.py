@@ -180,3 +180,16 @@ def test_every_stl_lies_on_the_build_plate_flat_face_down(build_dir):
     # the disk lies on the face the rollers stand on: its hub points up
     disk = trimesh.load(build_dir / "wheel.stl")
     assert plate_area(disk.vertices, disk.faces) > 4 * math.pi * w.hub_radius ** 2
+
+
+@pytest.mark.proof  # a whole build (~8 s)
+def test_build_exits_1_and_keeps_its_files_when_the_worm_audit_fails(tmp_path, monkeypatch,
+                                                                     capsys):
+    # the real audit with a flank bound below the worm's measured deviation (~1e-6 mm)
+    monkeypatch.setattr("rollerworm.cad.audit.MAX_DEVIATION_MM", 1e-12)
+    out = tmp_path / "out"
+    assert main(["build", SAMPLE, "--out", str(out), "--quiet", "--formats", "step"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("rollerworm build: FAIL worm audit: flank deviation")
+    report = json.loads((out / "report.json").read_text())
+    assert not report["worm_audit"]["passed"] and (out / "worm.step").is_file()

@@ -1,7 +1,8 @@
 """``rollerworm check``: interference and backlash of worm meshes against the roller wheel.
 
 Worms are the product's own CAD worms, written to STEP and read back by the checker (the path a
-machined worm's model takes), from ONE fixture, :func:`worm_for`.
+machined worm's model takes), from ONE fixture, :func:`worm_for`; the API tests share each
+file's mesh (:func:`mesh_for`).
 
 Expected values are derived independently of the checker, from the analytic drive:
 * a worm built for radius ``R - e`` is the envelope of that roller; the nominal roller's
@@ -54,6 +55,24 @@ def worm_for(tmp_path_factory):
     return make
 
 
+@pytest.fixture(scope="session")
+def mesh_for(worm_for):
+    """mesh_for(config, *overrides) -> the checker's mesh of :func:`worm_for`'s STEP file at
+    ``TOL``, read once a session (each read triangulates the file again, ~2 s); the CLI tests
+    pass the file itself."""
+    from rollerworm.checker.worm_mesh import load_worm
+
+    made: dict = {}
+
+    def read(config: Path, *overrides: str):
+        key = (Path(config).stem, overrides)
+        if key not in made:
+            made[key] = load_worm(worm_for(config, *overrides), TOL)
+        return made[key]
+
+    return read
+
+
 def _design(config=SAMPLE, *overrides):
     return resolve(load_params(config, overrides))
 
@@ -66,9 +85,9 @@ def _arms(design):
                            for f in ("A", "B")])
 
 
-def test_sample_worm_passes_with_backlash_under_default_limit(worm_for):
+def test_sample_worm_passes_with_backlash_under_default_limit(mesh_for):
     design = _design()
-    result = check(design, worm_for(SAMPLE), steps=STEPS, tolerance=TOL)
+    result = check(design, mesh_for(SAMPLE), steps=STEPS, tolerance=TOL)
     assert result.passed, result.failures()
     assert result.backlash_arcsec < result.max_backlash_arcsec
     # default limit is 2 tol / (a s_min), recomputed here from the zone's moment arms
@@ -80,25 +99,25 @@ def test_sample_worm_passes_with_backlash_under_default_limit(worm_for):
     assert np.all(result.flank_contacts > 0)
 
 
-def test_narrow_groove_fails_as_interference_by_the_radius_difference(worm_for):
-    result = check(_design(), worm_for(SAMPLE, "roller_radius=6.97"), steps=STEPS, tolerance=TOL)
+def test_narrow_groove_fails_as_interference_by_the_radius_difference(mesh_for):
+    result = check(_design(), mesh_for(SAMPLE, "roller_radius=6.97"), steps=STEPS, tolerance=TOL)
     assert result.interference and not result.passed
     assert result.worst_penetration.part == "roller"
     assert result.penetration_mm == pytest.approx(0.03, abs=0.003)
     assert result.volume_mm3 > 0
 
 
-def test_wide_groove_fails_as_backlash_within_moment_arm_bounds(worm_for):
+def test_wide_groove_fails_as_backlash_within_moment_arm_bounds(mesh_for):
     design = _design()
-    result = check(design, worm_for(SAMPLE, "roller_radius=7.05"), steps=STEPS, tolerance=TOL)
+    result = check(design, mesh_for(SAMPLE, "roller_radius=7.05"), steps=STEPS, tolerance=TOL)
     assert result.backlash_exceeded and not result.interference
     arms = _arms(design)
     lo, hi = 2 * 0.05 / arms.max() / ARCSEC, 2 * 0.05 / arms.min() / ARCSEC
     assert 0.8 * lo <= result.backlash_arcsec <= 1.1 * hi
 
 
-def test_wrong_centre_distance_fails_as_interference(worm_for):
-    worm = worm_for(SAMPLE)
+def test_wrong_centre_distance_fails_as_interference(mesh_for):
+    worm = mesh_for(SAMPLE)
     wrong = _design(SAMPLE, "centre_distance=75.05")
     result = check(wrong, worm, steps=STEPS, tolerance=TOL)
     assert result.interference and not result.passed
@@ -118,18 +137,18 @@ def test_wrong_centre_distance_fails_as_interference(worm_for):
     assert result.penetration_mm == pytest.approx(expected, abs=TOL)
 
 
-def test_wheel_phase_error_fails_as_interference_by_the_moment_arm(worm_for):
+def test_wheel_phase_error_fails_as_interference_by_the_moment_arm(mesh_for):
     design = _design()
     phase = 200.0
-    result = check(design, worm_for(SAMPLE), steps=STEPS, tolerance=TOL, phase_error_arcsec=phase)
+    result = check(design, mesh_for(SAMPLE), steps=STEPS, tolerance=TOL, phase_error_arcsec=phase)
     assert result.interference and not result.passed
     arms = _arms(design)
     assert arms.min() * phase * ARCSEC - TOL <= result.penetration_mm <= arms.max() * phase * ARCSEC + TOL
 
 
-def test_split_sections_touch_only_their_working_flank_with_zero_backlash(worm_for):
+def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_for):
     design = _design(SPLIT)
-    result = check(design, worm_for(SPLIT), steps=STEPS, tolerance=TOL)
+    result = check(design, mesh_for(SPLIT), steps=STEPS, tolerance=TOL)
     assert result.passed, result.failures()
     assert np.all(result.passive_contacts == 0)
     assert np.all(result.flank_contacts > 0)  # flank A on section A, flank B on section B
@@ -143,6 +162,13 @@ def test_cli_exit_codes_and_json(worm_for, capsys):
                "--tolerance", str(TOL), "--json", "--quiet"])
     data = json.loads(capsys.readouterr().out)
     assert ok == 0 and data["passed"] and len(data["steps"]) == 3
+    assert set(data["assembly_errors"].values()) == {0.0}  # nominal, every name listed
+    main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3", "--tolerance",
+          str(TOL), "--json", "--quiet", "--error", "centre_distance=0.02", "--error",
+          "shaft_angle=-2"])
+    applied = json.loads(capsys.readouterr().out)["assembly_errors"]
+    assert applied == dict.fromkeys(applied, 0.0) | {"centre_distance": 0.02, "shaft_angle": -2.0}
+    assert len(applied) == 6
     bad = main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3",
                 "--tolerance", str(TOL), "--phase-error-arcsec", "200", "--quiet"])
     err = capsys.readouterr().err
@@ -170,12 +196,12 @@ def test_step_worm_is_tessellated_within_half_the_tolerance(worm_for):
 
 
 @pytest.mark.proof  # a second design's worm built and checked (~9 s)
-def test_small_drive_worm_clears_its_rollers_over_the_cycle(worm_for):
+def test_small_drive_worm_clears_its_rollers_over_the_cycle(mesh_for):
     # a = 40, R = 2.27: before the length rule counted the roller-end undercut, this worm was
     # 42.9 mm long and its roller ends penetrated it by 0.26 mm at phi2 ~ 31 deg
     keys = ("centre_distance=40.0", "roller_count=15", "roller_radius=2.27",
             "throat_coefficient=0.1")
-    result = check(_design(SAMPLE, *keys), worm_for(SAMPLE, *keys), steps=24)
+    result = check(_design(SAMPLE, *keys), mesh_for(SAMPLE, *keys), steps=24)
     assert result.passed, result.failures()
     assert result.penetration_mm < 1e-4 and result.volume_mm3 == 0.0
 
@@ -221,22 +247,20 @@ def _to_fixed(points, phi1):
 
 
 @pytest.mark.parametrize("config", [SAMPLE, pytest.param(LEFT, marks=pytest.mark.proof)])
-def test_the_roller_named_is_the_cad_roller_the_worm_enters(worm_for, config):
+def test_the_roller_named_is_the_cad_roller_the_worm_enters(mesh_for, config):
     """The penetration finding names the CAD part whose placed solid holds the deepest vertex.
 
     A centre distance 0.05 mm too large makes the penetration vary from roller to roller (the
     shift ``da (1 - cos phi2, 0, sin phi2)`` is odd in phi2), so the deepest roller is unique
     and is not the mirror of the right-hand numbering.
     """
-    from rollerworm.checker.worm_mesh import load_worm
-
     wrong = _design(config, "centre_distance=75.05")
-    worm = worm_for(config)
+    worm = mesh_for(config)
     result = check(wrong, worm, steps=STEPS, tolerance=TOL)
     f = result.worst_penetration
     assert f.part == "roller" and 1 <= f.roller <= wrong.z2
     phi1 = np.radians(f.phi1_deg)
-    v = _to_fixed(load_worm(worm, TOL).vertices, phi1)
+    v = _to_fixed(worm.vertices, phi1)
     half = (wrong.u_max - wrong.u_min) / 2
     depth = {}
     for name, (c, axis) in _cad_rollers(wrong, phi1).items():
@@ -307,25 +331,25 @@ def test_negative_backlash_is_explained_as_no_free_position(worm_for, capsys):
 
 
 @pytest.mark.proof  # 13 s: with the proofs, to keep the default set under 5 min
-def test_worm_of_the_wrong_hand_gets_a_hint(worm_for, capsys):
+def test_worm_of_the_wrong_hand_gets_a_hint(worm_for, mesh_for, capsys):
     # the sample's right-hand worm against the left-hand drive, and the converse
     assert main(["check", str(LEFT), "--worm", str(worm_for(SAMPLE)), "--steps", "3"]) == 1
     err = capsys.readouterr().err
     assert ("hint: the worm looks right-handed: the design says left; check `hand`" in err)
-    result = check(_design(SAMPLE), worm_for(LEFT), steps=3)
+    result = check(_design(SAMPLE), mesh_for(LEFT), steps=3)
     assert result.interference
     assert result.hint == "the worm looks left-handed: the design says right; check `hand`"
-    assert check(_design(LEFT), worm_for(LEFT), steps=3).hint == ""
+    assert check(_design(LEFT), mesh_for(LEFT), steps=3).hint == ""
 
 
 @pytest.mark.parametrize("config,overrides,phase", [
     (SAMPLE, ("roller_radius=6.97",), 0.0),
     pytest.param(LEFT, (), 200.0, marks=pytest.mark.proof)])
 def test_interfering_worm_volumes_need_no_boolean_and_equal_the_booleans(
-        worm_for, config, overrides, phase):
+        mesh_for, config, overrides, phase):
     """The clipped-triangle volumes equal manifold3d's booleans of the same shrunk parts."""
     design = _design(config)
-    worm = worm_for(config, *overrides)
+    worm = mesh_for(config, *overrides)
     fast = check(design, worm, steps=4, tolerance=TOL, phase_error_arcsec=phase)
     ref = check(design, worm, steps=4, tolerance=TOL, phase_error_arcsec=phase, prefilter=False)
     assert fast.interference and fast.volume_mm3 > 1e-3
@@ -337,11 +361,11 @@ def test_interfering_worm_volumes_need_no_boolean_and_equal_the_booleans(
                                                                   ref.worst_volume.roller)
 
 
-def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(worm_for, monkeypatch):
+def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, monkeypatch):
     from rollerworm.checker import cycle
 
     design = _design()
-    worm = worm_for(SAMPLE, "roller_radius=6.97")  # interfering: depths and volumes at steps
+    worm = mesh_for(SAMPLE, "roller_radius=6.97")  # interfering: depths and volumes at steps
     steps = 8
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps)  # the split from 8 steps on
     from rollerworm.cad import fork
