@@ -87,8 +87,20 @@ def groove_phi2_range(design: Design, z_range: tuple[float, float]) -> tuple[flo
     return max(lo, -reach) - ANGLE_MARGIN, min(hi, reach) + ANGLE_MARGIN
 
 
-def _u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
-    """Roller coordinates (N_U, m) of the grid rows: groove bottom to groove top per column."""
+def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
+    """Roller heights of the flank grid's rows in each column.
+
+    Args:
+        design: The drive.
+        phi2: (m,) wheel angles of the columns, rad.
+
+    Returns:
+        (N_U, m) roller coordinates ``u``, mm, evenly from the groove floor (above the roller
+        end and the limit lines) to above the worm tip, per column.
+
+    Raises:
+        DesignError: The floor leaves no groove depth (``roller_u_min`` too high).
+    """
     R = design.R
     floor = np.full(phi2.shape, design.u_min - END_MARGIN * R)
     for flank in FLANKS:
@@ -122,14 +134,14 @@ def sample_groove(design: Design, offsets: dict, z_range: tuple[float, float]) -
     # the bottom profiles of all columns in one call: their row alignment is groove-wide,
     # so the columns that neighbouring bands share come out identical
     phi_all = np.concatenate([cols[0]] + [c[1:] for c in cols[1:]])
-    u_rows = _u_rows(design, env.i21 * phi_all)  # column by column: once for every band
-    bottom_all, aligned = bottom_profiles(env, u_rows[0], env.i21 * phi_all, N_B, offsets,
+    rows = u_rows(design, env.i21 * phi_all)  # column by column: once for every band
+    bottom_all, aligned = bottom_profiles(env, rows[0], env.i21 * phi_all, N_B, offsets,
                                           ROUND * design.R, with_alignment=True)
     bottom_all = env.to_worm(bottom_all, phi_all[None, :], env.i21 * phi_all[None, :])
     phis, bands = [], []
     for k, phi1 in enumerate(cols):
         j0 = k * (N_PHI - 1)
-        u = u_rows[:, j0:j0 + N_PHI]
+        u = rows[:, j0:j0 + N_PHI]
         grids = {}
         for flank in FLANKS:
             pts = env.flank_points(u, phi1[None, :], flank)

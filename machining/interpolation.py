@@ -31,7 +31,7 @@ import numpy as np
 
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
-from ..geometry.groove import _u_rows, groove_phi2_range
+from ..geometry.groove import groove_phi2_range, u_rows
 from ..geometry.meshing import active_mask
 from .frames import cutter_axis
 
@@ -69,10 +69,10 @@ def _floor_table(design: Design):
     half = design.worm_length / 2
     lo, hi = groove_phi2_range(design, (-half, half))
     x = np.linspace(lo - 0.01, hi + 0.01, 25)
-    y = _u_rows(design, x)[0]
+    y = u_rows(design, x)[0]
     for _ in range(16):
         mid = 0.5 * (x[1:] + x[:-1])
-        y_mid = _u_rows(design, mid)[0]
+        y_mid = u_rows(design, mid)[0]
         bad = np.abs(y_mid - 0.5 * (y[1:] + y[:-1])) > FLOOR_TABLE_TOL
         if not bad.any():
             break
