@@ -374,8 +374,7 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
     errors = errors_from_mapping(errors)
     wheel = replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
     setup = _Worm.of(mesh, wheel, tolerance, prefilter, _reach(errors, wheel))
-    result = replace(_cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress,
-                            errors), assembly_errors=errors.as_dict())
+    result = _cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors)
     if result.interference:
         # the mirror image has the same dimensions (the rules are symmetric): no re-resolve
         other = replace(design, hand=-design.hand,
@@ -549,4 +548,5 @@ def _cycle(design: Design, w: _Worm, steps: int, tolerance: float, limit: float,
         step_penetration_mm=pen, step_volume_mm3=vol, rollers_in_contact=in_contact,
         flank_contacts=flank_contacts, passive_contacts=passive, rollers_tested=tested,
         boolean_parts=n_bool, clipped_parts=n_clip, worm_source=w.mesh.source,
-        clearance_play_arcsec=clearance_play_arcsec(design))
+        clearance_play_arcsec=clearance_play_arcsec(design),
+        assembly_errors=errors.as_dict() if errors is not None else {})

@@ -15,6 +15,7 @@ Expected values are derived independently of the checker, from the analytic driv
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -62,13 +63,9 @@ def mesh_for(worm_for):
     pass the file itself."""
     from rollerworm.checker.worm_mesh import load_worm
 
-    made: dict = {}
-
+    @functools.cache
     def read(config: Path, *overrides: str):
-        key = (Path(config).stem, overrides)
-        if key not in made:
-            made[key] = load_worm(worm_for(config, *overrides), TOL)
-        return made[key]
+        return load_worm(worm_for(config, *overrides), TOL)
 
     return read
 
@@ -158,17 +155,19 @@ def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_f
 def test_cli_exit_codes_and_json(worm_for, capsys):
     import json
 
+    from rollerworm.contact.errors import AssemblyErrors
+
     ok = main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3",
                "--tolerance", str(TOL), "--json", "--quiet"])
     data = json.loads(capsys.readouterr().out)
     assert ok == 0 and data["passed"] and len(data["steps"]) == 3
-    assert set(data["assembly_errors"].values()) == {0.0}  # nominal, every name listed
+    names = AssemblyErrors.names()
+    assert data["assembly_errors"] == dict.fromkeys(names, 0.0)  # nominal, every name listed
     main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3", "--tolerance",
           str(TOL), "--json", "--quiet", "--error", "centre_distance=0.02", "--error",
           "shaft_angle=-2"])
     applied = json.loads(capsys.readouterr().out)["assembly_errors"]
-    assert applied == dict.fromkeys(applied, 0.0) | {"centre_distance": 0.02, "shaft_angle": -2.0}
-    assert len(applied) == 6
+    assert applied == dict.fromkeys(names, 0.0) | {"centre_distance": 0.02, "shaft_angle": -2.0}
     bad = main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3",
                 "--tolerance", str(TOL), "--phase-error-arcsec", "200", "--quiet"])
     err = capsys.readouterr().err
