@@ -103,7 +103,7 @@ def main(argv=None) -> int:
 def _step_worm(design) -> Path:
     """The design's CAD worm written to a temporary STEP file (not timed)."""
     from rollerworm.cad.worm import build_worm
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     path = Path(tempfile.mkdtemp()) / "worm.step"
     write_step_shape(path, build_worm(design).shape, "worm")

@@ -26,7 +26,8 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
 
-    import rollerworm.export.load_files  # noqa: F401  (matplotlib and the writers)
+    import rollerworm.pipelines.load  # noqa: F401  (the pipeline and its writers)
+    import rollerworm.figures.load  # noqa: F401  (matplotlib)
     from rollerworm.cli import main as cli
     from rollerworm.geometry.params import load_params
     from rollerworm.geometry.rules import resolve

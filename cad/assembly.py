@@ -82,6 +82,12 @@ def part_colour(name: str) -> Quantity_ColorRGBA:
                               1.0)
 
 
+def part_linear_rgb(name: str) -> tuple[float, float, float]:
+    """The colour of a named part in linear RGB (0..1), as OCCT converts :func:`part_rgb`."""
+    r, g, b = part_colour(name).GetRGB().Values(Quantity_TypeOfColor.Quantity_TOC_RGB)
+    return (r, g, b)
+
+
 def matrix(trsf: gp_Trsf) -> np.ndarray:
     """A ``gp_Trsf`` as a 4x4 homogeneous matrix (mm) acting on column vectors."""
     m = np.eye(4)

@@ -9,6 +9,7 @@ random-design script and the tests.
 from __future__ import annotations
 
 import tempfile
+from typing import Any
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -65,15 +66,15 @@ def distances_to_faces(shape, points: np.ndarray, box_margin: float = 0.05) -> n
     ``BRepTopAdaptor_FClass2d``): constructing them per point re-sampled the B-spline surface
     and the face boundary each time, 4x slower in all.
     """
-    faces, boxes = [], []
+    faces, box_list = [], []
     for f in sf.subshapes(shape, TopAbs_FACE):
         face = TopoDS.Face_s(f)
         box = Bnd_Box()
         BRepBndLib.Add_s(face, box)
         box.Enlarge(box_margin)
         faces.append(face)
-        boxes.append(box.Get())
-    boxes = np.array(boxes)
+        box_list.append(box.Get())
+    boxes = np.array(box_list)
     points = np.asarray(points, dtype=float)
     # candidate faces of every point at once: (points, faces) inside the grown boxes
     near = np.all((points[:, None, :] >= boxes[None, :, :3])
@@ -222,7 +223,7 @@ def audit_worm(design: Design, shape, *, flank_points: int = 1000, seed: int = 0
     if not valid:
         failures.append("BRepCheck finds the shape invalid")
     volume, area = sf.volume(shape), sf.area(shape)
-    out = dict(solids=solids, valid=valid, max_tolerance_mm=sf.max_tolerance(shape),
+    out: dict[str, Any] = dict(solids=solids, valid=valid, max_tolerance_mm=sf.max_tolerance(shape),
                volume_mm3=volume, area_mm2=area, face_count=sf.face_count(shape))
     pts, _ = random_flank_points(design, flank_points, seed)
     dev = out["max_flank_deviation_mm"] = float(distances_to_faces(shape, pts).max())

@@ -1,7 +1,7 @@
 """STEP writing through XCAF documents (names, colours, status checked) and STEP reading,
 without the OCCT chatter.
 
-Plain file I/O of shapes; :mod:`rollerworm.export.files` wraps the writers with atomic renames.
+Plain file I/O of shapes; :mod:`rollerworm.export.step` wraps the writers with atomic renames.
 Plain OCP: nothing here loads cadquery (a cadquery ``Assembly`` handed to the writer is read
 by its attributes), so ``build`` and ``check`` do without its ~0.9 s import.
 """

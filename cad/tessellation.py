@@ -42,7 +42,7 @@ def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTI
         tolerance: Linear deflection, mm.
         angular: Angular deflection, rad.
         parallel: Mesh the faces on OCCT's thread pool (``False`` in a forked child, see
-            :mod:`rollerworm.cad.fork`).
+            :mod:`rollerworm.parallel.fork`).
 
     Returns:
         (vertices (n, 3) float, triangles (m, 3) int) with outward winding.

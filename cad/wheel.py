@@ -95,4 +95,4 @@ def wheel_meshes(parts: WheelParts, tolerance: float, angular: float = ANGULAR_D
 
     meshes = ([disk] + [turned(roller, j) for j in range(w.z2)]
               + [turned(pin, j) for j in range(w.z2)])
-    return [(name, *mesh) for (name, _), mesh in zip(parts.named(), meshes)]
+    return [(name, v, t) for (name, _), (v, t) in zip(parts.named(), meshes, strict=True)]

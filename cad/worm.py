@@ -30,7 +30,7 @@ from itertools import pairwise
 from ..geometry import mounting
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
-from ..geometry.groove import N_S, Groove, cap_grid, sample_groove
+from ..geometry.groove import N_S, Groove, cap_grid, sample_groove, split_neck_radius
 from . import surfaces as sf
 
 
@@ -94,9 +94,10 @@ def _section(design: Design, z_range, offsets):
     return cut, groove
 
 
-def _blank(design: Design, z_range):
+def _blank(design: Design, z_range: tuple[float, float]):
     """The turned blank of a section (``z_range``, mm): tip cylinder, chamfers, plain bore."""
-    return sf.revolved(sf.tube_profile(design.tip_radius, _turned_bore(design), *z_range,
+    z0, z1 = z_range
+    return sf.revolved(sf.tube_profile(design.tip_radius, _turned_bore(design), z0, z1,
                                        design.params.worm_chamfer))
 
 
@@ -123,6 +124,7 @@ def bore_tools(design: Design, z0: float, z1: float) -> list:
     if isinstance(f, mounting.Keyway):
         feature = sf.keyway_prism(f.bottom_radius, f.width, z0, z1)
     else:
+        assert isinstance(f, mounting.SetScrew)  # the three kinds of mounting.worm_feature
         feature = sf.radial_cylinder(f.tap_drill / 2, 0.0, design.tip_radius + design.R, 0.0)
     return [sf.cylinder_z(r, z0, z1), sf.rotated_z(feature, mounting.WORM_FEATURE_ANGLE)]
 
@@ -149,12 +151,13 @@ def build_worm(design: Design) -> WormSolid:
     if len(sections) == 1:
         shape = sections[0][0]
     else:
-        neck = bottom - 0.1 * design.R
+        neck = split_neck_radius(design, bottom)
         bore = design.params.worm_bore_diameter / 2
         feature = mounting.worm_feature(design)
         reach = feature.outer_radius if feature is not None else bore
         if reach >= neck - 0.1 * design.R:
-            what = f" with its {feature.kind} (radius {reach:.2f} mm)" if reach > bore else ""
+            what = (f" with its {feature.kind} (radius {reach:.2f} mm)"
+                    if feature is not None and reach > bore else "")
             raise DesignError(f"worm_bore_diameter {2 * bore:g} mm{what} cuts through the neck "
                               f"of the split worm (neck radius {neck:.2f} mm)",
                               "worm_bore_diameter")

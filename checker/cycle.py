@@ -41,24 +41,28 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..contact.errors import AssemblyErrors
 from ..geometry.design import Design
+from ..geometry.params import DriveParams
 from ..geometry.envelope import FLANKS
 from ..geometry.meshing import working_zone
 from ..geometry.rules import as_design
+from ..geometry.units import ARCSEC, finite_or_none
 from ..geometry.wheel import WheelLayout, roller_number
 from .clearance import CandidateVertices, step_clearance
-from .defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE
+from .defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE, check_arguments
 from .interference import OVERLAP_EPS_MM3, WormWedges, placed_parts, step_volumes
 from .prefilter import MARGIN, WormTriangles, flag_disk, flag_rollers
 from .prism_volume import Prism, part_volumes
 from .wheel_solids import PART_KINDS, roller_affine, shrunk_bounds, shrunk_solids
-from .worm_mesh import WormMesh, worm_mesh
+from .worm_mesh import WormMesh, WormSource, worm_mesh
+from ..geometry.choices import Layout, hand_of_sign
 
-ARCSEC = math.pi / (180 * 3600)  # rad per arcsecond
 HAND_PROBE_STEPS = 4  # steps of the opposite-hand check of an interfering worm
 _WEDGES = 12  # angular wedges the worm is split into for the booleans
 _UNITS = {"penetration": "mm", "volume": "mm^3", "backlash": "arcsec"}
@@ -176,9 +180,9 @@ class CheckResult:
     def failures(self) -> list[Finding]:
         """Findings that make the check fail, worst first per criterion."""
         out = []
-        if self.penetration_mm > self.tolerance_mm:
+        if self.penetration_mm > self.tolerance_mm and self.worst_penetration is not None:
             out.append(self.worst_penetration)
-        if self.volume_mm3 > OVERLAP_EPS_MM3:
+        if self.volume_mm3 > OVERLAP_EPS_MM3 and self.worst_volume is not None:
             out.append(self.worst_volume)
         if self.backlash_exceeded or (self.interference and self.backlash_arcsec < 0):
             out.append(self.worst_backlash)
@@ -215,9 +219,9 @@ class CheckResult:
         for k in range(len(self.phi1)):
             steps.append(dict(
                 step=k, phi1_deg=math.degrees(self.phi1[k]),
-                upper_arcsec=_finite(self.upper_arcsec[k]),
-                lower_arcsec=_finite(self.lower_arcsec[k]),
-                backlash_arcsec=_finite(self.step_backlash_arcsec[k]),
+                upper_arcsec=finite_or_none(self.upper_arcsec[k]),
+                lower_arcsec=finite_or_none(self.lower_arcsec[k]),
+                backlash_arcsec=finite_or_none(self.step_backlash_arcsec[k]),
                 penetration_mm={p: float(v[k]) for p, v in self.step_penetration_mm.items()},
                 volume_mm3={p: float(v[k]) for p, v in self.step_volume_mm3.items()},
                 rollers_in_contact=int(self.rollers_in_contact[k]),
@@ -228,7 +232,7 @@ class CheckResult:
                 clipped_parts=int(self.clipped_parts[k])))
         return dict(passed=self.passed, interference=self.interference,
                     backlash_exceeded=self.backlash_exceeded,
-                    backlash_arcsec=_finite(self.backlash_arcsec),
+                    backlash_arcsec=finite_or_none(self.backlash_arcsec),
                     max_backlash_arcsec=self.max_backlash_arcsec,
                     penetration_mm=self.penetration_mm, volume_mm3=self.volume_mm3,
                     tolerance_mm=self.tolerance_mm, phase_error_arcsec=self.phase_error_arcsec,
@@ -238,11 +242,6 @@ class CheckResult:
                     worst_penetration=finding(self.worst_penetration),
                     worst_volume=finding(self.worst_volume),
                     worst_backlash=finding(self.worst_backlash), steps=steps)
-
-
-def _finite(x) -> float | None:
-    x = float(x)
-    return x if math.isfinite(x) else None
 
 
 @functools.lru_cache(maxsize=16)
@@ -328,10 +327,12 @@ class _Worm:
                    wedges, shrunk_bounds(geom, tol), tris, prisms, reach)
 
 
-def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
-          tolerance: float = DEFAULT_TOLERANCE, max_backlash_arcsec: float | None = None,
-          phase_error_arcsec: float = 0.0, progress: bool = False,
-          prefilter: bool = True, errors=None) -> CheckResult:
+def check(params_or_design: DriveParams | Design, worm: WormSource = None,
+          steps: int = DEFAULT_STEPS, tolerance: float = DEFAULT_TOLERANCE,
+          max_backlash_arcsec: float | None = None, phase_error_arcsec: float = 0.0,
+          progress: bool = False, prefilter: bool = True,
+          errors: Mapping[str, float] | AssemblyErrors | None = None,
+          processes: int | None = None) -> CheckResult:
     """Check a worm against the roller wheel of a design over one mesh cycle.
 
     Args:
@@ -352,20 +353,21 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
             :class:`~rollerworm.contact.errors.AssemblyErrors`; ``rollerworm tca`` has the same):
             the wheel is moved, the worm shifted, the rollers resized and roller 01 turned ahead
             over the cycle, as :mod:`rollerworm.contact.placement` defines them.
+        processes: 2 splits the steps (from :data:`PARALLEL_STEPS` of them) over this process
+            and a forked child, 1 keeps them here; ``None`` takes the environment variable
+            ``ROLLERWORM_PROCESSES``, else 1 inside a dask worker and 2 elsewhere
+            (:func:`rollerworm.parallel.processes.processes_wanted`). The result is the same.
 
     Returns:
         The :class:`CheckResult`.
 
     Raises:
-        DesignError: Invalid design, unreadable worm, no worm available, bad arguments.
+        DesignError: Invalid design, unreadable worm, no worm available.
+        ArgumentError: An argument out of its range (:func:`.defaults.check_arguments`).
     """
-    from ..geometry.errors import DesignError
-
+    two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec,
+                          processes) == 2
     design = as_design(params_or_design)
-    if steps < 1:
-        raise DesignError(f"steps must be >= 1, got {steps}", None)
-    if not tolerance > 0:
-        raise DesignError(f"tolerance must be > 0 mm, got {tolerance}", None)
     mesh: WormMesh = worm_mesh(worm, design, tolerance)
     limit = (default_max_backlash_arcsec(design, tolerance) if max_backlash_arcsec is None
              else float(max_backlash_arcsec))
@@ -374,17 +376,18 @@ def check(params_or_design, worm=None, steps: int = DEFAULT_STEPS,
     errors = errors_from_mapping(errors)
     wheel = replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
     setup = _Worm.of(mesh, wheel, tolerance, prefilter, _reach(errors, wheel))
-    result = _cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors)
+    result = _cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors,
+                    two)
     if result.interference:
         # the mirror image has the same dimensions (the rules are symmetric): no re-resolve
         other = replace(design, hand=-design.hand,
-                        params=replace(design.params, hand=_hand_name(-design.hand)))
+                        params=replace(design.params, hand=hand_of_sign(-design.hand)))
         probe = _cycle(other, setup, HAND_PROBE_STEPS, tolerance, limit, phase_error_arcsec,
                        False, errors)
         if probe.passed:
             result = replace(result, hint=(
-                f"the worm looks {_hand_name(other.hand)}-handed: the design says "
-                f"{_hand_name(design.hand)}; check `hand`"))
+                f"the worm looks {hand_of_sign(other.hand)}-handed: the design says "
+                f"{hand_of_sign(design.hand)}; check `hand`"))
     return result
 
 
@@ -412,10 +415,6 @@ def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float
             m = roller_affine(design, phi1, phi2_0 + placement.index)
         out[j] = np.column_stack([err[:, :3] @ m[:, :3], err[:, :3] @ m[:, 3] + err[:, 3]])
     return out
-
-
-def _hand_name(hand: int) -> str:
-    return "right" if hand > 0 else "left"
 
 
 
@@ -452,7 +451,7 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
         f["up_j"][k], f["lo_j"][k] = c.upper_roller, c.lower_roller
         f["in_contact"][k] = int(c.touching.any(1).sum())
         f["flank_contacts"][k] = c.touching.sum(0)
-        if design.layout == "split":
+        if design.layout == Layout.SPLIT:
             f["passive"][k] = int(np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
                                   + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0)))
         phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
@@ -460,7 +459,8 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
         if placement is not None:
             mats = _misplaced(mats, placement, design, p1, phi2_0)
         placed = placed_parts(w.wedges, w.solids, mats, mats[0])
-        flags, exact = None, None
+        flags: tuple[dict[int, dict[str, bool]], bool] | None = None
+        exact = None
         if tris is not None:
             hits = flag_rollers(tris, {j: mats[j] for j in placed[0]}, radii, slabs)
             exact, f["n_clip"][k] = part_volumes(w.prisms, hits, mats, z2)
@@ -481,8 +481,10 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
 
 
 def _cycle(design: Design, w: _Worm, steps: int, tolerance: float, limit: float,
-           phase_error_arcsec: float, progress: bool, errors=None) -> CheckResult:
-    """The check of the prepared worm ``w`` against ``design`` at ``steps`` steps."""
+           phase_error_arcsec: float, progress: bool, errors=None,
+           two_processes: bool = False) -> CheckResult:
+    """The check of the prepared worm ``w`` against ``design`` at ``steps`` steps (from
+    :data:`PARALLEL_STEPS` of them split over two processes with ``two_processes``)."""
     phase = phase_error_arcsec * ARCSEC
     placement = None
     if errors is not None and not errors.is_zero:
@@ -491,10 +493,10 @@ def _cycle(design: Design, w: _Worm, steps: int, tolerance: float, limit: float,
         placement = Placement.of(design, errors)
     phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
     run = functools.partial(_steps, design, w, phi1, phase, tolerance, placement)
-    if steps >= PARALLEL_STEPS:
+    if two_processes and steps >= PARALLEL_STEPS:
         # the steps are independent: a forked child takes every second one (numpy and
         # manifold3d only, which work in a child); the parent shows the progress of its half
-        from ..cad import fork
+        from ..parallel import fork
 
         child = fork.start(functools.partial(run, np.arange(1, steps, 2), False))
         try:

@@ -20,6 +20,7 @@ deeper than the tolerance.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import manifold3d as m3d
 import numpy as np
@@ -63,7 +64,7 @@ class WormWedges:
 
     def __init__(self, worm: m3d.Manifold, vertices: np.ndarray, wedges: int = 12):
         self._worm = worm
-        self._cells = None
+        self._cells: tuple[Any, ...] | None = None
         self.count = wedges
         self.bounds = _box(worm)
         self.r_max = float(np.hypot(vertices[:, 0], vertices[:, 1]).max())
@@ -168,7 +169,7 @@ def step_volumes(worm: WormWedges, solids: dict, roller_mats: dict, wheel_mat: n
         placed = placed_parts(worm, solids, roller_mats, wheel_mat)
     rollers, wheel = placed
     if flags is None:
-        kinds = {j: ("roller", "pin") for j in rollers}
+        kinds: dict[int, tuple[str, ...]] = {j: ("roller", "pin") for j in rollers}
         with_wheel = wheel is not None
     else:
         per_roller, wheel_flag = flags

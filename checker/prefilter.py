@@ -192,7 +192,7 @@ class WormTriangles:
         (x0, y0), (x1, y1) = box[0, :2], box[1, :2]
         cell = 2 * math.pi / self.npsi
         if x0 <= 0 <= x1 and y0 <= 0 <= y1:
-            ips = range(self.npsi)
+            ips: range | list[int] = range(self.npsi)
         else:
             ang = np.arctan2([y0, y0, y1, y1], [x0, x1, x0, x1])
             rel = np.mod(ang - ang[0] + math.pi, 2 * math.pi) - math.pi
@@ -203,7 +203,7 @@ class WormTriangles:
                   for iz in range(iz0, iz1 + 1) for c in (iz * self.npsi + ip for ip in ips)]
         return np.concatenate(chunks) if chunks else np.zeros(0, np.intp)
 
-    def local(self, ids: np.ndarray, mat: np.ndarray) -> np.ndarray:
+    def local(self, ids: np.ndarray | slice, mat: np.ndarray) -> np.ndarray:
         """Triangles ``ids`` in the frame of the rigid affine ``mat`` (3x4, frame -> worm)."""
         return _into_frame(self.tri[ids], mat)
 

@@ -14,12 +14,17 @@ The checker works on one tessellated worm (:class:`WormMesh`) in the worm frame 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Union
 from pathlib import Path
 
 import manifold3d as m3d
 import numpy as np
 
 from ..geometry.errors import DesignError
+
+if TYPE_CHECKING:
+    from ..geometry.design import Design
+
 
 @dataclass(frozen=True)
 class WormMesh:
@@ -111,7 +116,7 @@ def load_worm(path: str | Path, tol: float) -> WormMesh:
             return _from_solids(step_solids(path), tol, path.name)
         import trimesh
 
-        mesh = trimesh.load(str(path), force="mesh", process=True)
+        mesh: Any = trimesh.load(str(path), force="mesh", process=True)
     except DesignError:
         raise
     except Exception as exc:  # noqa: BLE001 - any reader failure is a user input problem
@@ -119,7 +124,13 @@ def load_worm(path: str | Path, tol: float) -> WormMesh:
     return _from_arrays(mesh.vertices, mesh.faces, path.name)
 
 
-def worm_mesh(worm, design, tol: float) -> WormMesh:
+WormSource = Union["WormMesh", str, Path, m3d.Manifold, Any, None]
+"""What :func:`worm_mesh` accepts: a :class:`WormMesh`, a path (.stl/.step/.stp), a manifold3d
+solid, a ``trimesh.Trimesh`` or a cadquery/OCP shape (``Any``: neither package is typed), or
+``None`` to build the worm of the design."""
+
+
+def worm_mesh(worm: WormSource, design: Design | None, tol: float) -> WormMesh:
     """Turn any accepted worm source into a :class:`WormMesh`.
 
     Args:
@@ -144,6 +155,8 @@ def worm_mesh(worm, design, tol: float) -> WormMesh:
     if worm is None:
         from ..cad.worm import build_worm
 
+        if design is None:
+            raise DesignError("no worm given and no design to build it from", None)
         return _from_shape(build_worm(design).shape, tol, "design")
     if hasattr(worm, "vertices") and hasattr(worm, "faces"):
         return _from_arrays(worm.vertices, worm.faces, "memory")

@@ -9,25 +9,26 @@ exits 2; there is never a traceback for it.
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
+from types import ModuleType
 
 from ..export.atomic import OutputError
-from ..geometry.errors import DesignError
+from ..geometry.errors import DesignError, RollerwormError
+
+from . import analyze, build, check, explore, info, load, machine, sweep, tca
 
 # command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
-_COMMANDS = {
-    "info": ("rollerworm.cli.info", "resolved dimensions, rollers in mesh, undercut margin"),
-    "build": ("rollerworm.cli.build", "worm and wheel solids, STEP/STL/GLB, report"),
-    "check": ("rollerworm.cli.check",
-              "interference and backlash of worm and roller wheel over a mesh cycle"),
-    "analyze": ("rollerworm.cli.analyze",
-                "contact lines, curvature, lubrication angle, velocities along the mesh"),
-    "sweep": ("rollerworm.cli.sweep", "parameter study of the meshing quantities"),
-    "tca": ("rollerworm.cli.tca", "transmission error and backlash under assembly errors"),
-    "load": ("rollerworm.cli.load", "load sharing, Hertz pressure, film, efficiency, roller life"),
-    "machine": ("rollerworm.cli.machine", "4-axis G-code cutting the worm by the generating method"),
-    "explore": ("rollerworm.cli.explore", "multi-objective design search on dask (optuna)"),
+# (each imports its heavy packages inside ``run``, so building the parser stays light)
+_COMMANDS: dict[str, tuple[ModuleType, str]] = {
+    "info": (info, "resolved dimensions, rollers in mesh, undercut margin"),
+    "build": (build, "worm and wheel solids, STEP/STL/GLB, report"),
+    "check": (check, "interference and backlash of worm and roller wheel over a mesh cycle"),
+    "analyze": (analyze, "contact lines, curvature, lubrication angle, velocities along the mesh"),
+    "sweep": (sweep, "parameter study of the meshing quantities"),
+    "tca": (tca, "transmission error and backlash under assembly errors"),
+    "load": (load, "load sharing, Hertz pressure, film, efficiency, roller life"),
+    "machine": (machine, "4-axis G-code cutting the worm by the generating method"),
+    "explore": (explore, "multi-objective design search on dask (optuna)"),
 }
 
 
@@ -54,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--set", dest="overrides", action="append", default=[],
                        metavar="KEY=VALUE", help="override a design key (repeatable)")
         p.add_argument("--quiet", action="store_true", help="no progress output")
-        importlib.import_module(module).add_arguments(p)
+        module.add_arguments(p)
         p.set_defaults(_module=module)
     return root
 
@@ -62,8 +63,10 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``rollerworm`` console script; returns the exit code.
 
-    Exit codes: 0 success; 2 a user mistake (``DesignError``: bad option, key, value or
-    design, an ``--out`` that is not a writable folder); 1 a file that could not be written
+    Exit codes: 0 success; 2 a user mistake (``DesignError``: bad key, value or design, an
+    ``--out`` that is not a writable folder; ``ArgumentError``: a bad option, named by its flag
+    (:func:`rollerworm.cli.flags.message`); ``ClusterError``: a ``--scheduler`` that cannot be
+    reached or has no worker); 1 a file that could not be written
     completely (``OutputError``: disk full, I/O error; no file is left half-written, and
     ``build`` removes every file of the build), a broken CAD installation before ``build`` or
     ``check`` (:func:`rollerworm.cad.environment.ocp_problem`), or a ``check`` that fails;
@@ -81,11 +84,12 @@ def main(argv: list[str] | None = None) -> int:
             if problem:
                 print(f"rollerworm: error: {problem}", file=sys.stderr)
                 return 1
-        return importlib.import_module(args._module).run(args, params)
-    except (DesignError, OutputError) as exc:
+        return int(args._module.run(args, params))
+    except (RollerwormError, OutputError) as exc:
+        from .flags import message
+
         # one line, even when the reason quotes a multi-line library message
-        message = "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
-        print(f"rollerworm: error: {message}", file=sys.stderr)
+        print(f"rollerworm: error: {message(exc)}", file=sys.stderr)
         return 1 if isinstance(exc, OutputError) else 2
     except KeyboardInterrupt:
         print("rollerworm: interrupted", file=sys.stderr)

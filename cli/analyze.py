@@ -1,7 +1,7 @@
 """``rollerworm analyze``: meshing quantities along every contact line at one worm angle.
 
 Writes into ``--out``: ``analysis.csv`` (one row per active contact-line sample),
-``contact_lines.png`` and ``performance.png`` (:mod:`rollerworm.export.analysis_files`). See
+``contact_lines.png`` and ``performance.png`` (:mod:`rollerworm.pipelines.analysis`). See
 :mod:`rollerworm.geometry.performance` for the definitions.
 """
 
@@ -30,18 +30,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm analyze``: write ``analysis.csv``, ``contact_lines.png``, ``performance.png``."""
-    from ..geometry.performance import LABELS, QUANTITIES, UNITS, analyze_mesh, pair_label
-    from ..geometry.rules import resolve
+    from ..geometry.performance import LABELS, QUANTITIES, UNITS, pair_label
 
     # every input is checked before the output folder is created (and before the plotting
     # package loads: a refused run stays fast)
     phi1 = math.radians(phi1_deg(args.phi1))
     check_out_dir(args.out)
-    design = resolve(params)
-    from ..export.analysis_files import write_analysis
+    from ..pipelines.analysis import run_analyze
 
-    analysis = analyze_mesh(design, phi1, args.roller_spin)
-    paths = write_analysis(args.out, design, analysis)
+    done = run_analyze(params, phi1, args.roller_spin, args.out)
+    analysis, paths = done.analysis, done.paths
     if not args.quiet:
         print(f"{analysis.n_pairs} rollers in mesh at phi1 = {args.phi1:g} deg "
               f"(roller {args.roller_spin}); means over the active contact lines:")

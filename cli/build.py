@@ -1,6 +1,6 @@
 """``rollerworm build CONFIG --out DIR``: worm and wheel solids, STEP/STL/GLB/3MF, report.
 
-The files and their frames: :mod:`rollerworm.export.build`.
+The files and their frames: :mod:`rollerworm.pipelines.build`.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ def run(args, params) -> int:
     check_out_dir(args.out)
     from tqdm import tqdm
 
-    from ..export.build import build_steps, write_build
+    from ..pipelines.build import build_steps, write_build
 
     bar = tqdm(total=len(build_steps(chosen)), disable=args.quiet or not sys.stderr.isatty(),
                unit="step", desc="build")

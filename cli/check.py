@@ -11,14 +11,11 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from functools import partial
 from pathlib import Path
 
+from ..checker.defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE, check_arguments
 from ..geometry.errors import DesignError
-from ..checker.defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE
-from .options import assembly_errors, error_option, number_option
-
-MAX_STEPS = 100_000  # --steps above this would run for hours
+from .options import assembly_errors, error_option
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -52,12 +49,8 @@ def check_options(args: argparse.Namespace) -> None:
             an ``--error`` with an unknown name or a value out of its range.
     """
     assembly_errors(args)
-    if not 1 <= args.steps <= MAX_STEPS:
-        raise DesignError(f"--steps {args.steps} is out of range [1, {MAX_STEPS}]", "--steps")
-    number_option(args.tolerance, "--tolerance", 0.0, 10.0, lo_open=True, unit="mm")
-    if args.max_backlash_arcsec is not None:
-        number_option(args.max_backlash_arcsec, "--max-backlash-arcsec", 0.0, unit="arcsec")
-    number_option(args.phase_error_arcsec, "--phase-error-arcsec", unit="arcsec")
+    check_arguments(args.steps, args.tolerance, args.max_backlash_arcsec,
+                    args.phase_error_arcsec)
     if args.worm is not None:
         worm = Path(args.worm)
         if worm.is_dir():
@@ -66,37 +59,15 @@ def check_options(args: argparse.Namespace) -> None:
             raise DesignError(f"--worm {args.worm!r} does not exist", "--worm")
 
 
-def _design_and_worm(args: argparse.Namespace, params):
-    """The design and the worm to check: with ``--worm``, the design rules run in a forked
-    child (:mod:`rollerworm.cad.fork`) while this process reads and tessellates the worm file,
-    two independent pieces of about a second each; a design error is reported first."""
-    if args.worm is None:
-        return params, None
-    from ..cad import fork
-    from ..checker.worm_mesh import worm_mesh
-    from ..geometry.rules import resolve
-
-    job = fork.start(partial(resolve, params))
-    try:
-        mesh = worm_mesh(args.worm, None, args.tolerance)
-    except DesignError:
-        job.join()  # the design's own error, if it has one, comes first
-        raise
-    return job.join(), mesh
-
-
 def run(args: argparse.Namespace, params) -> int:
     """Run the check; print the summary (or JSON) and return 0 pass / 1 fail."""
     check_options(args)
-    from ..checker.cycle import check
+    from ..pipelines.check import run_check
 
-    params, worm = _design_and_worm(args, params)
-    result = check(params, worm=worm, steps=args.steps, tolerance=args.tolerance,
-                   max_backlash_arcsec=args.max_backlash_arcsec,
-                   phase_error_arcsec=args.phase_error_arcsec,
-                   progress=not args.quiet and sys.stderr.isatty(),
-                   prefilter=not getattr(args, "all_booleans", False),
-                   errors=assembly_errors(args))
+    result = run_check(params, args.worm, args.steps, args.tolerance, args.max_backlash_arcsec,
+                       args.phase_error_arcsec, assembly_errors(args),
+                       prefilter=not getattr(args, "all_booleans", False),
+                       progress=not args.quiet and sys.stderr.isatty())
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     elif not args.quiet:

@@ -5,7 +5,7 @@
 [--speed RPM]``. Keys not in the space come from CONFIG. Writes into ``--out``: ``study.db``
 (the optuna study; running again with the same options resumes it), ``trials.csv``,
 ``pareto.png``, ``best/*.toml`` and ``explore.json``
-(:mod:`rollerworm.export.exploration_files`). Exit 0; 1 when a design verified with
+(:mod:`rollerworm.pipelines.explore`). Exit 0; 1 when a design verified with
 ``--verify`` fails its build, audit or check; 2 for a bad input.
 """
 
@@ -73,17 +73,20 @@ def run(args: argparse.Namespace, params) -> int:
                               "cluster's own workers run the trials", "--workers")
         workers = _count(args.workers, "--workers", 1, 256)
     scheduler = check_scheduler_address(args.scheduler) if args.scheduler else None
+    from ..load.analysis import LOAD_RANGES
+
+    # the load objectives' operating point: the load analysis's own ranges
     torque = (None if args.torque is None else
-              number_option(args.torque, "--torque", 0.0, 1e7, lo_open=True, unit="N m"))
+              LOAD_RANGES["torque_nm"].check(args.torque, "torque_nm"))
     speed = (None if args.speed is None else
-             number_option(args.speed, "--speed", 0.0, 1e6, lo_open=True, unit="rpm"))
+             LOAD_RANGES["speed_rpm"].check(args.speed, "speed_rpm"))
     settings = TrialSettings(torque, speed)
     space = load_space(args.space, params)
     goals = parse_goals(args.objective, settings)
     out = check_out_dir(args.out)
     spec = SearchSpec(params, space, goals, settings, seed, batch)
     resumed = check_resumable(out / STORAGE_FILE, spec)
-    from ..exploration.run import explore
+    from ..pipelines.explore import explore
 
     result = explore(spec, trials, out, scheduler, workers, verify, args.quiet,
                      source=str(args.config))

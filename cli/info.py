@@ -67,9 +67,8 @@ def format_summary(summary: dict) -> list[str]:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm info``: print every resolved dimension of the design."""
-    from ..geometry.rules import resolve
-    from ..geometry.summary import describe
+    from ..pipelines.info import run_info
 
-    summary = describe(resolve(params))
+    summary = run_info(params)
     print(json.dumps(summary, indent=2) if args.json else "\n".join(format_summary(summary)))
     return 0

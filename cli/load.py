@@ -1,7 +1,7 @@
 """``rollerworm load``: load sharing, Hertz pressure, film, efficiency and roller life.
 
 Writes into ``--out``: ``load.csv`` (per slice), ``load.json`` (per pair, extremes, efficiency,
-life, warnings) and ``load.png`` (:mod:`rollerworm.export.load_files`). The model:
+life, warnings) and ``load.png`` (:mod:`rollerworm.pipelines.load`). The model:
 :mod:`rollerworm.load.analysis`, ``docs/model.md`` section 11.
 """
 
@@ -12,7 +12,7 @@ import os
 import sys
 
 from ..geometry.performance import ROLLER_SPINS
-from .options import assembly_errors, check_out_dir, error_option, number_option
+from .options import assembly_errors, check_out_dir, error_option
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,22 +33,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm load``: write ``load.csv``, ``load.json`` and ``load.png``."""
-    from ..geometry.rules import resolve
-    from ..load.analysis import check_load_inputs
+    from ..load.analysis import load_inputs
 
-    torque = number_option(args.torque, "--torque", 0.0, 1e7, lo_open=True, unit="N m")
-    speed = number_option(args.speed, "--speed", 0.0, 1e5, lo_open=True, unit="1/min")
-    steps = int(number_option(args.steps, "--steps", 2, 3600))
-    slices = int(number_option(args.slices, "--slices", 2, 10000))
-    check_load_inputs(torque, speed, args.roller_spin, steps, slices)
+    inputs = load_inputs(args.torque, args.speed, args.roller_spin, args.steps, args.slices)
+    torque, speed, steps, slices = inputs.torque_nm, inputs.speed_rpm, inputs.steps, inputs.slices
     errors = assembly_errors(args)
     check_out_dir(args.out)
-    design = resolve(params)
-    if not errors.is_zero:
-        from ..contact.tca import check_errors
-
-        check_errors(design, errors)
-    from ..load.analysis import load_analysis
+    from ..pipelines.load import run_load
 
     bar = None
     if not args.quiet and sys.stderr.isatty() and os.environ.get("CI") != "true":
@@ -56,15 +47,12 @@ def run(args: argparse.Namespace, params) -> int:
 
         bar = tqdm(total=steps, desc="load", unit="angle", file=sys.stderr, leave=False)
     try:
-        result = load_analysis(design, torque, speed, errors=errors,
-                               roller_spin=args.roller_spin, steps=steps, slices=slices,
-                               progress=bar.update if bar else None)
+        done = run_load(params, torque, speed, args.out, errors, args.roller_spin, steps, slices,
+                        progress=bar.update if bar else None)
     finally:
         if bar:
             bar.close()
-    from ..export.load_files import write_load
-
-    paths = write_load(args.out, design, result)
+    design, result, paths = done.design, done.result, done.paths
     if not args.quiet:
         pm, hm = result.pressure_max, result.film_min
         print(f"load {torque:g} N m at worm {speed:g} rpm (roller {args.roller_spin}), "

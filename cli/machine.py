@@ -1,7 +1,7 @@
 """``rollerworm machine``: the 4-axis G-code that cuts the worm by the generating method.
 
 Writes into ``--out``: ``worm.ngc`` (RS274/NGC for LinuxCNC), ``setup.md``, ``machining.json``
-and ``toolpath.png`` (:mod:`rollerworm.export.machining_files`). The tool path follows from the
+and ``toolpath.png`` (:mod:`rollerworm.pipelines.machine`). The tool path follows from the
 kinematics alone (:mod:`rollerworm.machining`).
 """
 
@@ -9,8 +9,16 @@ from __future__ import annotations
 
 import argparse
 
-from ..machining.options import (DEFAULT_FEED, DEFAULT_RPM, DEFAULT_STEPDOWN, DEFAULT_STOCK,
-                                 DEFAULT_TOLERANCE, FEED_RANGE, RPM_RANGE, TOLERANCE_RANGE)
+from ..machining.options import (
+    DEFAULT_FEED,
+    DEFAULT_RPM,
+    DEFAULT_STEPDOWN,
+    DEFAULT_STOCK,
+    DEFAULT_TOLERANCE,
+    FEED_RANGE,
+    RPM_RANGE,
+    TOLERANCE_RANGE,
+)
 from .options import check_out_dir
 
 
@@ -38,21 +46,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm machine``: plan the passes and write the program and its set-up sheet."""
-    from ..geometry.rules import resolve
-    from ..machining.options import CLI_NAMES, CuttingOptions, check_ranges
-    from ..machining.toolpath import plan
+    from ..machining.options import CuttingOptions, check_ranges
 
     # every input is checked before the output folder is created; the options that need no
     # resolved design first, so a mistyped option is refused at once
     options = CuttingOptions(args.tool_diameter, args.stepdown, args.stock, args.feed, args.rpm,
                              args.tolerance)
-    check_ranges(options, params.roller_radius, CLI_NAMES)
+    check_ranges(options, params.roller_radius)
     check_out_dir(args.out)
-    design = resolve(params)
-    toolpath = plan(design, options, CLI_NAMES)
-    from ..export.machining_files import write_machining
+    from ..pipelines.machine import run_machine
 
-    paths, s = write_machining(args.out, toolpath, str(args.config))
+    done = run_machine(params, options, args.out, str(args.config))
+    paths, s = done.paths, done.summary
     if not args.quiet:
         print(f"{len(s['passes'])} passes, {s['program_points']} program points, step "
               f"{s['step_deg']:.3f} deg; interpolation flank error "

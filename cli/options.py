@@ -1,25 +1,34 @@
 """Checks of command-line options shared by the commands.
 
 Every command validates its options (and resolves the design) before it creates anything, so
-a bad input leaves no output folder and no file behind. Each check raises
-:class:`~rollerworm.geometry.errors.DesignError` whose ``parameter`` is the option name.
+a bad input leaves no output folder and no file behind. The options of a library function are
+checked by the library (its table of ranges, e.g. ``rollerworm.load.analysis.load_inputs``),
+whose :class:`~rollerworm.geometry.errors.ArgumentError` names the Python argument and is
+shown with the option by :mod:`.flags`; the checks here, of options that belong to the command
+line alone, raise :class:`~rollerworm.geometry.errors.DesignError` whose ``parameter`` is the
+option name.
 """
 
 from __future__ import annotations
 
+import argparse
 import math
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, Iterable
 
 from ..geometry.errors import DesignError
 from ..geometry.numbers import checked_number
+
+if TYPE_CHECKING:
+    from ..contact.errors import AssemblyErrors
 
 PHI1_LIMIT_DEG = 360.0
 """``--phi1`` must lie in ``[-PHI1_LIMIT_DEG, PHI1_LIMIT_DEG]`` degrees (one worm turn)."""
 
 
-def number_option(value, option: str, lo: float | None = None, hi: float | None = None, *,
-                  lo_open: bool = False, unit: str = "") -> float:
+def number_option(value: Any, option: str, lo: float | None = None, hi: float | None = None,
+                  *, lo_open: bool = False, unit: str = "") -> float:
     """Check a numeric option is finite and inside ``lo``..``hi``.
 
     Args:
@@ -39,7 +48,7 @@ def number_option(value, option: str, lo: float | None = None, hi: float | None 
     return checked_number(value, option, lo, hi, lo_open=lo_open, unit=unit)
 
 
-def phi1_deg(value) -> float:
+def phi1_deg(value: Any) -> float:
     """Check a worm angle ``--phi1`` in degrees: finite and within one turn either way.
 
     Returns:
@@ -84,7 +93,7 @@ def check_out_dir(text: str | os.PathLike) -> Path:
     return path
 
 
-def study_param(name: str):
+def study_param(name: str) -> type:
     """The kind (``int`` or ``float``) of the design key ``--param`` names.
 
     Raises:
@@ -120,7 +129,8 @@ def study_values(text: str, name: str) -> tuple[float | int, ...]:
         try:
             x = float(s)
         except ValueError:
-            raise DesignError(f"--values {text!r}: {s.strip()!r} is not a number", "--values") from None
+            raise DesignError(f"--values {text!r}: {s.strip()!r} is not a number",
+                              "--values") from None
         if not math.isfinite(x):
             raise DesignError(f"--values {text!r}: {s.strip()!r} is not finite", "--values")
         return x
@@ -145,7 +155,7 @@ def study_values(text: str, name: str) -> tuple[float | int, ...]:
     return tuple(round(v, 12) for v in values)
 
 
-def error_option(parser) -> None:
+def error_option(parser: argparse.ArgumentParser) -> None:
     """Add ``--error NAME=VALUE`` (repeatable): an assembly error of the wheel placement.
 
     The names, units and ranges: :class:`rollerworm.contact.errors.AssemblyErrors`. Read them
@@ -159,13 +169,36 @@ def error_option(parser) -> None:
                         help=f"assembly error (repeatable): {names}; all default 0")
 
 
-def assembly_errors(args):
+def parse_errors(texts: Iterable[str]) -> AssemblyErrors:
+    """Parse ``NAME=VALUE`` strings (the ``--error`` option) into ``AssemblyErrors``.
+
+    A name given twice takes its last value, like ``--set``; each value is checked as it comes
+    (:func:`rollerworm.contact.errors.check_error`).
+
+    Raises:
+        DesignError: Naming ``--error`` for a text without ``NAME=``.
+        ArgumentError: Naming ``errors`` (unknown name) or ``errors["NAME"]`` (not a number,
+            NaN/inf, out of range); :func:`rollerworm.cli.flags.render` shows it as
+            ``--error NAME=VALUE (UNIT) ...``.
+    """
+    from ..contact.errors import check_error, errors_from_mapping
+
+    values: dict[str, Any] = {}
+    for text in texts:
+        name, sep, raw = str(text).partition("=")
+        name, raw = name.strip(), raw.strip()
+        if not sep or not name:
+            raise DesignError(f"--error expects NAME=VALUE, got {text!r}", "--error")
+        check_error(name, raw)
+        values[name] = raw
+    return errors_from_mapping(values)
+
+
+def assembly_errors(args: argparse.Namespace) -> AssemblyErrors:
     """The :class:`~rollerworm.contact.errors.AssemblyErrors` of the parsed ``--error`` options.
 
     Raises:
-        DesignError: One line naming the error, its value and its range (unknown name, not a
-            number, NaN, out of range).
+        DesignError, ArgumentError: One line naming the error, its value and its range
+            (:func:`parse_errors`).
     """
-    from ..contact.errors import parse_errors
-
     return parse_errors(getattr(args, "errors", []) or [])

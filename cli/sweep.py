@@ -2,7 +2,7 @@
 
 Writes ``sweep.csv`` (one row per value, pair and flank; one row per infeasible value with
 its reason) and ``sweep.png`` (the paper's Fig. 10-13 layout) into ``--out``
-(:mod:`rollerworm.export.analysis_files`); the study itself is
+(:mod:`rollerworm.pipelines.analysis`); the study itself is
 :func:`rollerworm.geometry.study.run_study`.
 """
 
@@ -33,9 +33,7 @@ def run(args: argparse.Namespace, params) -> int:
     values = study_values(args.values, args.param)
     phi1 = math.radians(phi1_deg(args.phi1))
     check_out_dir(args.out)
-    from ..export.analysis_files import write_study
-    from ..geometry.params import key_unit
-    from ..geometry.study import run_study
+    from ..pipelines.analysis import run_sweep
 
     bar = None
     if not args.quiet and sys.stderr.isatty():
@@ -43,12 +41,12 @@ def run(args: argparse.Namespace, params) -> int:
 
         bar = tqdm(total=len(values), desc=f"sweep {args.param}", unit="design", file=sys.stderr)
     try:
-        result = run_study(params, args.param, values, phi1, args.roller_spin,
-                           progress=bar.update if bar else None)
+        done = run_sweep(params, args.param, values, phi1, args.roller_spin, args.out,
+                         progress=bar.update if bar else None)
     finally:
         if bar:
             bar.close()
-    paths = write_study(args.out, result, key_unit(args.param))
+    result, paths = done.result, done.paths
     if not args.quiet:
         bad = [p for p in result.points if not p.feasible]
         print(f"{len(result.points) - len(bad)} feasible, {len(bad)} infeasible values of "

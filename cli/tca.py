@@ -2,8 +2,8 @@
 
 Prints the backlash range, the peak-to-peak transmission error per flank, whether the assembly
 jams or makes edge contact, the applied errors and, for a split worm, the zero-backlash shift of
-section B; ``--json`` prints the same as JSON. ``--out DIR`` writes ``tca.csv``, ``tca.png`` and
-``tca.json`` (:mod:`rollerworm.export.tca_files`). ``--sensitivity`` adds the table of
+section B; ``--json`` prints ``tca.json``'s document. ``--out DIR`` writes ``tca.csv``, ``tca.png`` and
+``tca.json`` (:mod:`rollerworm.pipelines.tca`). ``--sensitivity`` adds the table of
 d(backlash)/d(error) and d(TE p-p)/d(error) at the nominal drive. Method:
 :mod:`rollerworm.contact.tca`.
 """
@@ -14,6 +14,8 @@ import argparse
 import json
 
 from ..contact.tca import DEFAULT_STEPS, check_split_shift, check_steps
+from ..geometry.choices import Layout
+from ..geometry.envelope import FLANKS
 from .options import assembly_errors, check_out_dir, error_option
 
 
@@ -56,14 +58,14 @@ def _print_table(result, sens) -> None:
                                  if result.jammed else "")),
         ("TE peak-to-peak", f"flank A {te['A']:.4f} arcsec, flank B {te['B']:.4f} arcsec"),
         ("TE range", "  ".join(f"{f} {result.te_arcsec[f].min():.4f} .. "
-                               f"{result.te_arcsec[f].max():.4f}" for f in "AB") + " arcsec"),
+                               f"{result.te_arcsec[f].max():.4f}" for f in FLANKS) + " arcsec"),
         ("jammed", "yes" if result.jammed else "no"),
         ("edge contact", "yes" if result.edge_contact else "no"),
         ("errors", ", ".join(f"{k}={v:g}" for k, v in result.errors.as_dict().items() if v)
          or "none"),
         ("steps", f"{len(result.phi1)}"),
     ]
-    if result.layout == "split":
+    if result.layout == Layout.SPLIT:
         lines.append(("split shift", f"{result.split_shift_mm:g} mm"))
     if result.zero_backlash_shift_mm is not None:
         lo, hi = result.shift_range_mm
@@ -89,29 +91,13 @@ def _print_table(result, sens) -> None:
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm tca``: print the summary; write the files with ``--out``."""
     errors = _check_options(args)
-    from ..contact.sensitivity import sensitivity
-    from ..contact.tca import check_errors, tca
-    from ..geometry.rules import resolve
+    from ..pipelines.tca import run_tca
 
-    design = resolve(params)
-    check_errors(design, errors)
-    check_split_shift(args.split_shift, design.layout)
-    result = tca(design, errors, steps=args.steps, split_shift=args.split_shift)
-    sens = sensitivity(design, steps=args.steps) if args.sensitivity else None
-    paths = []
-    if args.out is not None:
-        from ..export.tca_files import write_tca
-
-        nominal = tca(design, None, steps=args.steps, find_shift=False)
-        paths = write_tca(args.out, design, result, nominal, sens)
+    done = run_tca(params, errors, args.steps, args.split_shift, args.sensitivity, args.out)
     if args.json:
-        doc = result.summary()
-        if sens is not None:
-            doc["sensitivity"] = dict(rows=sens.rows(),
-                                      max_backlash_sensitivity=sens.max_backlash_sensitivity)
-        print(json.dumps(doc, indent=1))
+        print(json.dumps(done.document, indent=1))
     elif not args.quiet:
-        _print_table(result, sens)
-        if paths:
-            print(f"wrote {paths[0]}, {', '.join(p.name for p in paths[1:])}")
+        _print_table(done.result, done.sensitivity)
+        if done.paths:
+            print(f"wrote {done.paths[0]}, {', '.join(p.name for p in done.paths[1:])}")
     return 0

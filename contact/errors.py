@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Mapping
+from typing import Any, Mapping, Union
 
-from ..geometry.errors import DesignError
-from ..geometry.numbers import checked_number
+from ..geometry.errors import ArgumentError
+from ..geometry.numbers import Range, number_problem
 
 
-def _e(unit: str, limit: float, doc: str):
+def _e(unit: str, limit: float, doc: str) -> Any:
     """Field of an assembly error: default 0, allowed range ``[-limit, limit]`` in ``unit``."""
     return field(default=0.0, metadata=dict(unit=unit, limit=limit, doc=doc))
 
@@ -54,12 +54,12 @@ class AssemblyErrors:
     @classmethod
     def unit(cls, name: str) -> str:
         """Unit of error ``name`` (``"mm"``, ``"arcmin"`` or ``"arcsec"``)."""
-        return _FIELDS[name].metadata["unit"]
+        return str(_FIELDS[name].metadata["unit"])
 
     @classmethod
     def limit(cls, name: str) -> float:
         """Largest allowed ``|value|`` of error ``name``, in its unit."""
-        return _FIELDS[name].metadata["limit"]
+        return float(_FIELDS[name].metadata["limit"])
 
     @property
     def is_zero(self) -> bool:
@@ -70,16 +70,29 @@ class AssemblyErrors:
         """Name -> value in its unit (every name)."""
         return {n: float(getattr(self, n)) for n in self.names()}
 
-    def replace(self, **changes: float) -> "AssemblyErrors":
+    def replace(self, **changes: float) -> AssemblyErrors:
         """Copy with ``changes`` applied and validated."""
         return errors_from_mapping({**self.as_dict(), **changes})
 
 
 _FIELDS = {f.name: f for f in dataclasses.fields(AssemblyErrors)}
 
+ERROR_RANGES: dict[str, Range] = {
+    n: Range(-AssemblyErrors.limit(n), AssemblyErrors.limit(n), unit=AssemblyErrors.unit(n))
+    for n in AssemblyErrors.names()}
+"""Allowed value of each assembly error, in its unit: ``[-limit, limit]``."""
+
+ErrorsArgument = Union[Mapping[str, Any], AssemblyErrors, None]
+"""What the library takes as ``errors``: name -> value, an :class:`AssemblyErrors` or ``None``."""
+
+
+def error_argument(name: str) -> str:
+    """How a caller writes the assembly error ``name``: ``errors["centre_distance"]``."""
+    return f'errors["{name}"]'
+
 
 def check_error(name: str, value: Any) -> float:
-    """Validate one assembly error value.
+    """Validate one assembly error value (:data:`ERROR_RANGES`).
 
     Args:
         name: Error name (one of :meth:`AssemblyErrors.names`).
@@ -89,46 +102,30 @@ def check_error(name: str, value: Any) -> float:
         The value as a float.
 
     Raises:
-        DesignError: Naming the error (``parameter`` is the name) when the name is unknown or
-            the value is not a finite number inside its documented range.
+        ArgumentError: Naming ``errors`` when the name is unknown (``value`` is the name), or
+            ``errors["NAME"]`` when the value is not a finite number inside its range; one
+            line, e.g. ``errors["centre_distance"] 1000.0 (mm) is out of range [-1, 1]``.
     """
     if name not in _FIELDS:
-        raise DesignError(f"--error: unknown assembly error {name!r}; known: "
-                          f"{', '.join(_FIELDS)}", name)
-    unit, limit = AssemblyErrors.unit(name), AssemblyErrors.limit(name)
-    return checked_number(value, name, -limit, limit, shown=f"--error {name}={value} ({unit})")
+        raise ArgumentError("errors", name, "is not an assembly error; known: "
+                            + ", ".join(_FIELDS))
+    allowed = ERROR_RANGES[name]
+    x, reason = number_problem(value, allowed)
+    if reason is not None:
+        raise ArgumentError(error_argument(name), value, reason, f"({allowed.unit})", str(value))
+    return x
 
 
-def errors_from_mapping(values: Mapping[str, Any] | AssemblyErrors | None) -> AssemblyErrors:
+def errors_from_mapping(values: ErrorsArgument) -> AssemblyErrors:
     """Validated :class:`AssemblyErrors` from a name -> value mapping (missing names are 0).
 
     An :class:`AssemblyErrors` or ``None`` (no errors) passes through.
 
     Raises:
-        DesignError: As :func:`check_error`.
+        ArgumentError: As :func:`check_error`.
     """
     if values is None:
         return AssemblyErrors()
     if isinstance(values, AssemblyErrors):
         return values
     return AssemblyErrors(**{n: check_error(n, v) for n, v in values.items()})
-
-
-def parse_errors(texts: Iterable[str]) -> AssemblyErrors:
-    """Parse ``NAME=VALUE`` strings (the ``--error`` option) into :class:`AssemblyErrors`.
-
-    A name given twice takes its last value, like ``--set``.
-
-    Raises:
-        DesignError: One line naming the error, its value and the allowed range, or the reason
-            (no ``=``, unknown name, not a number, NaN/inf, out of range).
-    """
-    values: dict[str, Any] = {}
-    for text in texts:
-        name, sep, raw = str(text).partition("=")
-        name, raw = name.strip(), raw.strip()
-        if not sep or not name:
-            raise DesignError(f"--error expects NAME=VALUE, got {text!r}", "--error")
-        check_error(name, raw)
-        values[name] = raw
-    return errors_from_mapping(values)

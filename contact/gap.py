@@ -31,7 +31,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import Envelope, turned_about_axis
 from .placement import Placement, Surface, generation_u_range
@@ -45,6 +47,12 @@ _NEWTON = 5  # projected Newton iterations in q
 _GRID = 13  # samples along u before the golden-section refinement
 _GOLDEN = 26  # golden-section iterations (bracket of two grid cells -> 1e-5 of it)
 _INV_PHI = (math.sqrt(5) - 1) / 2
+
+FloatArray = NDArray[np.float64]
+Values = FloatArray | float
+"""Flank parameters or angles: an array (broadcast against each other) or one number."""
+Geometry = tuple[FloatArray, FloatArray, FloatArray]
+"""``(x_m, y_m, h)``: wheel-frame coordinates of flank points, mm."""
 
 
 @dataclass(frozen=True)
@@ -63,15 +71,16 @@ class TurnProblem:
     design: Design
     placement: Placement
     surface: Surface
-    p: np.ndarray
-    psi: np.ndarray
+    p: FloatArray
+    psi: FloatArray
 
     @property
     def sign(self) -> float:
-        return 1.0 if self.surface.flank == "A" else -1.0
+        return flank_sign(self.surface.flank)
 
 
-def turn_function(prob: TurnProblem, u, q, p=None, psi=None):
+def turn_function(prob: TurnProblem, u: Values, q: Values, p: Values | None = None,
+                  psi: Values | None = None) -> tuple[FloatArray, FloatArray, Geometry]:
     """``g = s (beta - psi) - alpha_c`` (rad) and the constraint values (mm) at flank points.
 
     Args:
@@ -106,7 +115,8 @@ def turn_function(prob: TurnProblem, u, q, p=None, psi=None):
     return g, c, (x_m, y_m, h)
 
 
-def min_over_q(prob: TurnProblem, u, p, psi):
+def min_over_q(prob: TurnProblem, u: Values, p: Values,
+               psi: Values) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Minimum of ``g`` over ``q`` at each ``u`` (shape of ``p``), constraints as bounds.
 
     Returns:
@@ -146,16 +156,16 @@ class Turn:
             for a line contact.
     """
 
-    g: np.ndarray
-    u: np.ndarray
-    q: np.ndarray
-    h: np.ndarray
-    theta: np.ndarray
-    active: np.ndarray
-    spread: np.ndarray
+    g: FloatArray
+    u: FloatArray
+    q: FloatArray
+    h: FloatArray
+    theta: FloatArray
+    active: NDArray[np.bool_]
+    spread: FloatArray
 
 
-def u_grid(design: Design, n: int = _GRID) -> np.ndarray:
+def u_grid(design: Design, n: int = _GRID) -> FloatArray:
     """Flank parameters ``u`` (mm) sampled from the groove floor to the tip."""
     lo, hi = generation_u_range(design)
     return np.linspace(lo, hi, n)

@@ -18,14 +18,17 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.limits import END_MARGIN
+from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors
+from ..geometry.choices import Layout
 
-ARCSEC = math.pi / (180 * 3600)  # rad per arcsecond
-ARCMIN = 60 * ARCSEC  # rad per arcminute
+ARCMIN = 60 * ARCSEC
+"""Radians per arcminute."""
 
 
 @dataclass(frozen=True)
@@ -49,14 +52,14 @@ class Placement:
     index: float = 0.0
 
     @classmethod
-    def of(cls, design: Design, errors: AssemblyErrors) -> "Placement":
+    def of(cls, design: Design, errors: AssemblyErrors) -> Placement:
         """The model-frame motion of the physical ``errors`` for ``design``'s hand."""
         h = design.hand
         return cls(da=errors.centre_distance, w=errors.wheel_axial,
                    gamma=h * errors.shaft_angle * ARCMIN, dz=h * errors.worm_axial,
                    dR=errors.roller_radius, index=errors.roller_index * ARCSEC)
 
-    def to_wheel(self, points):
+    def to_wheel(self, points: NDArray[np.float64]) -> NDArray[np.float64]:
         """Points (..., 3) of ``Sn`` mapped to where they sit relative to the nominal wheel.
 
         The inverse of the wheel's error motion, ``Rx(gamma) (X - (da, w, 0))``.
@@ -67,7 +70,7 @@ class Placement:
         c, s = math.cos(self.gamma), math.sin(self.gamma)
         return np.stack([x, c * y - s * z, s * y + c * z], axis=-1)
 
-    def wheel_motion(self) -> np.ndarray:
+    def wheel_motion(self) -> NDArray[np.float64]:
         """Affine 3x4 ``[A | t]`` of the wheel's error motion in ``Sn`` (model frame)."""
         c, s = math.cos(self.gamma), math.sin(self.gamma)
         rot = np.array([[1.0, 0, 0], [0, c, s], [0, -s, c]])  # Rx(-gamma)
@@ -107,13 +110,13 @@ def worm_surfaces(design: Design, placement: Placement, split_shift: float = 0.0
         split_shift: Physical axial shift of split section B against section A, + = ``+z``, mm.
     """
     h = design.hand
-    out = []
+    out: list[Surface] = []
     for index, ((lo, hi), offsets) in enumerate(design.sections()):
         if h < 0:
             lo, hi = -hi, -lo
         shift = placement.dz + (h * split_shift if index == 1 else 0.0)
         for flank in FLANKS:
-            passive = design.layout == "split" and flank != FLANKS[index]
+            passive = design.layout == Layout.SPLIT and flank != FLANKS[index]
             out.append(Surface(flank, index, float(offsets.get(flank, 0.0)), lo, hi, shift,
                                passive))
     return out
@@ -128,7 +131,7 @@ def generation_u_range(design: Design) -> tuple[float, float]:
     return design.u_min - END_MARGIN * design.R, design.tip_radius
 
 
-def worm_frame_affine(placement: Placement, phi1: float, hand: int) -> np.ndarray:
+def worm_frame_affine(placement: Placement, phi1: float, hand: int) -> NDArray[np.float64]:
     """Affine 3x4 ``[A | t]`` moving nominal wheel points, given in the physical worm frame
     ``S1`` at worm angle ``phi1`` (rad), to where the errors put them relative to the worm.
 

@@ -22,12 +22,17 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS, turned_about_axis
 from ..geometry.meshing import reach_angle
-from .errors import AssemblyErrors, errors_from_mapping
-from .placement import ARCMIN, ARCSEC
+from ..geometry.units import ARCSEC
+from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
+from .placement import ARCMIN
+
+FloatArray = NDArray[np.float64]
 
 UNIT_ERRORS = {"centre_distance": 0.001, "shaft_angle": 1.0, "worm_axial": 0.001,
                "wheel_axial": 0.001, "roller_radius": 0.001, "roller_index": 1.0}
@@ -40,11 +45,12 @@ UNIT_NAMES = {"centre_distance": "um", "shaft_angle": "arcmin", "worm_axial": "u
 class LinearTca:
     """First-order transmission error per step (arcsec), flank -> (steps,)."""
 
-    phi1: np.ndarray
-    te_arcsec: dict
+    phi1: FloatArray
+    te_arcsec: dict[str, FloatArray]
 
     @property
-    def backlash_arcsec(self) -> np.ndarray:
+    def backlash_arcsec(self) -> FloatArray:
+        """``te_A - te_B`` per step, arcsec."""
         return self.te_arcsec["A"] - self.te_arcsec["B"]
 
 
@@ -69,27 +75,31 @@ class LinearModel:
     """
 
     design: Design
-    phi1: np.ndarray
-    step: np.ndarray
-    j: np.ndarray
-    turn0: dict
-    coef: dict
-    valid: dict
+    phi1: FloatArray
+    step: NDArray[np.intp]
+    j: NDArray[np.intp]
+    turn0: dict[str, FloatArray]
+    coef: dict[str, dict[str, FloatArray]]
+    valid: dict[str, NDArray[np.bool_]]
 
     @classmethod
-    def of(cls, design: Design, steps: int = 360, n_u: int = 400) -> "LinearModel":
+    def of(cls, design: Design, steps: int = 360, n_u: int = 400) -> LinearModel:
+        """The contact lines of ``design`` at ``steps`` worm angles, ``n_u`` samples each."""
         env = design.envelope
         phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
         phi2_all = env.wheel_angle(phi1[:, None], np.arange(design.z2)[None, :], design.z2)
         k, j = np.nonzero(np.abs(phi2_all) <= reach_angle(design) + 1e-9)
         p1, phi2 = phi1[k][:, None], phi2_all[k, j][:, None]
         u = np.linspace(design.u_min, design.u_max, n_u)
-        unit = {"centre_distance": (np.array([1.0, 0, 0]), None, 0.0),
-                "wheel_axial": (np.array([0, 1.0, 0]), None, 0.0),
-                "worm_axial": (np.array([0, 0, -1.0]), None, 0.0),
-                "shaft_angle": (None, np.array([-ARCMIN, 0, 0]), 0.0),
-                "roller_radius": (None, None, 1.0)}
-        turn0, coef, valid = {}, {}, {}
+        unit: dict[str, tuple[FloatArray | None, FloatArray | None, float]] = {
+            "centre_distance": (np.array([1.0, 0, 0]), None, 0.0),
+            "wheel_axial": (np.array([0, 1.0, 0]), None, 0.0),
+            "worm_axial": (np.array([0, 0, -1.0]), None, 0.0),
+            "shaft_angle": (None, np.array([-ARCMIN, 0, 0]), 0.0),
+            "roller_radius": (None, None, 1.0)}
+        turn0: dict[str, FloatArray] = {}
+        coef: dict[str, dict[str, FloatArray]] = {}
+        valid: dict[str, NDArray[np.bool_]] = {}
         for flank in FLANKS:
             th = env.theta(u, phi2, flank)
             p0 = env.roller_point(th, np.broadcast_to(u, th.shape))
@@ -109,7 +119,7 @@ class LinearModel:
             t = np.clip(margin[:, :-1] / np.where(cross, margin[:, :-1] - margin[:, 1:], 1.0),
                         0.0, 1.0)
 
-            def with_edges(x):
+            def with_edges(x: FloatArray) -> FloatArray:
                 return np.concatenate([x, x[:, :-1] + t * (x[:, 1:] - x[:, :-1])], axis=1)
 
             turn0[flank] = with_edges(np.broadcast_to(design.flank_offset(flank) / arm,
@@ -125,15 +135,15 @@ class LinearModel:
             valid[flank] = np.concatenate([inside, cross], axis=1)
         return cls(design, phi1, k, j, turn0, coef, valid)
 
-    def response(self, errors=None) -> LinearTca:
+    def response(self, errors: ErrorsArgument = None) -> LinearTca:
         """First-order transmission error under ``errors`` (module docstring)."""
         e = errors_from_mapping(errors)
         steps, z2 = len(self.phi1), self.design.z2
         pitches = z2 if e.roller_index else 1  # as tca: roller 01 passes every position
         index = e.roller_index * ARCSEC
-        te = {}
+        te: dict[str, FloatArray] = {}
         for flank in FLANKS:
-            sign = 1.0 if flank == "A" else -1.0
+            sign = flank_sign(flank)
             turn = self.turn0[flank].copy()
             for name in _KINDS:
                 value = getattr(e, name)
@@ -152,7 +162,8 @@ class LinearModel:
         return LinearTca(phi1, te)
 
 
-def linear_tca(design: Design, errors=None, steps: int = 360, n_u: int = 400) -> LinearTca:
+def linear_tca(design: Design, errors: ErrorsArgument = None, steps: int = 360,
+               n_u: int = 400) -> LinearTca:
     """First-order transmission error and backlash under small ``errors`` (module docstring).
 
     The contact lines are sampled at ``n_u`` points along the roller body; where a line leaves
@@ -189,13 +200,13 @@ class Sensitivity:
         units: Name -> unit of the error (``um``, ``arcmin``, ``arcsec``).
     """
 
-    backlash_max: dict
-    backlash_min: dict
-    te_peak_to_peak: dict
+    backlash_max: dict[str, dict[str, float]]
+    backlash_min: dict[str, dict[str, float]]
+    te_peak_to_peak: dict[str, dict[str, float]]
     max_backlash_sensitivity: float
-    units: dict
+    units: dict[str, str]
 
-    def rows(self) -> list[dict]:
+    def rows(self) -> list[dict[str, str | float]]:
         """One table row per error kind."""
         return [dict(error=n, unit=self.units[n],
                      backlash_max_plus=self.backlash_max[n]["+"],
@@ -214,7 +225,9 @@ def sensitivity(design: Design, steps: int = 90) -> Sensitivity:
     """
     model = LinearModel.of(design, steps)
     b0 = model.response(None).backlash_arcsec
-    bmax, bmin, tpp = {}, {}, {}
+    bmax: dict[str, dict[str, float]] = {}
+    bmin: dict[str, dict[str, float]] = {}
+    tpp: dict[str, dict[str, float]] = {}
     for name, unit in UNIT_ERRORS.items():
         bmax[name], bmin[name] = {}, {}
         for sign, key in ((1.0, "+"), (-1.0, "-")):

@@ -12,34 +12,42 @@ and overlap at others; their distance is the tolerance band of the adjustment.
 from __future__ import annotations
 
 import math
+from typing import Callable
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..geometry.choices import flank_sign
 from ..geometry.design import Design
+from ..geometry.envelope import FLANKS
+from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors
-from .placement import ARCSEC, Placement, worm_surfaces
+from .placement import Placement, worm_surfaces
+from .rollers import Rollers, surface_turns
+
+FloatArray = NDArray[np.float64]
+Turns = dict[str, FloatArray]
+"""Flank -> signed turn per step (rad)."""
 
 ROOT_TOL_ARCSEC = 1e-4  # the backlash at the returned shift is within this of zero
 _PROBE_MM = 0.01  # first trial shift away from the given one, mm
 _MAX_ITER = 12
 
 
-def _section_turns(design: Design, placement: Placement, rollers, steps: int, shift: float,
-                   section: int, pitches: int) -> dict:
+def _section_turns(design: Design, placement: Placement, rollers: Rollers, steps: int,
+                   shift: float, section: int, pitches: int) -> Turns:
     """Flank -> signed turn (rad) per step to first contact on one section's flanks."""
-    from .tca import _surface_turns
-
     out = {}
     for s in worm_surfaces(design, placement, shift):
         if s.section != section:
             continue
-        best, _, _, _ = _surface_turns(design, placement, s, rollers, steps, pitches)
-        out[s.flank] = (1.0 if s.flank == "A" else -1.0) * best
+        best, _, _, _ = surface_turns(design, placement, s, rollers, steps, pitches)
+        out[s.flank] = flank_sign(s.flank) * best
     return out
 
 
 def backlash_of_shift(design: Design, errors: AssemblyErrors, steps: int,
-                      fixed: dict | None = None):
+                      fixed: Turns | None = None) -> Callable[[float], FloatArray]:
     """A function ``shift (mm) -> backlash per step (arcsec)`` for a split design.
 
     Args:
@@ -49,30 +57,35 @@ def backlash_of_shift(design: Design, errors: AssemblyErrors, steps: int,
         fixed: Section A's flank -> signed turn per step (rad), if already solved; section A
             does not move, so each call solves section B's flanks only.
     """
-    from .tca import _Rollers
-
     placement = Placement.of(design, errors)
     pitches = design.z2 if placement.index else 1
     phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
-    rollers = _Rollers.of(design, phi1)
+    rollers = Rollers.of(design, phi1)
     if fixed is None:
         fixed = _section_turns(design, placement, rollers, steps, 0.0, 0, pitches)
 
-    def backlash(shift: float) -> np.ndarray:
+    section_a = fixed
+
+    def backlash(shift: float) -> FloatArray:
         moved = _section_turns(design, placement, rollers, steps, shift, 1, pitches)
-        return _backlash(fixed, moved)
+        return _backlash(section_a, moved)
 
     return backlash
 
 
-def _backlash(fixed: dict, moved: dict) -> np.ndarray:
+def _backlash(fixed: Turns, moved: Turns) -> FloatArray:
     """Backlash (arcsec) per step from the two sections' signed turns (rad)."""
     te_a = np.minimum(fixed["A"], moved["A"])
     te_b = np.maximum(fixed["B"], moved["B"])
     return (te_a - te_b) / ARCSEC
 
 
-def _model_root(s_a: float, b_a: np.ndarray, s_b: float, b_b: np.ndarray, which) -> float:
+Reduce = Callable[[FloatArray], float]
+"""``np.max`` or ``np.min`` over the steps."""
+
+
+def _model_root(s_a: float, b_a: FloatArray, s_b: float, b_b: FloatArray,
+                which: Reduce) -> float:
     """Root of ``which`` (max or min over steps) of the per-step secant lines through two shifts."""
     slope = (b_b - b_a) / (s_b - s_a)
     lo, hi = -1.0, 1.0
@@ -85,7 +98,8 @@ def _model_root(s_a: float, b_a: np.ndarray, s_b: float, b_b: np.ndarray, which)
     return 0.5 * (lo + hi)
 
 
-def _roots(func, s0: float, b0: np.ndarray) -> tuple[float, float]:
+def _roots(func: Callable[[float], FloatArray], s0: float,
+           b0: FloatArray) -> tuple[float, float]:
     """Shifts where the largest and the smallest backlash over the cycle are zero.
 
     Each step's backlash is nearly linear in the shift: a secant line per step through the two
@@ -108,7 +122,8 @@ def _roots(func, s0: float, b0: np.ndarray) -> tuple[float, float]:
 
 
 def zero_backlash_shift(design: Design, errors: AssemblyErrors, steps: int, shift: float,
-                        sections: dict) -> tuple[float, tuple[float, float]]:
+                        sections: dict[tuple[int, str], FloatArray]
+                        ) -> tuple[float, tuple[float, float]]:
     """The shift of section B that takes the largest backlash to zero, and the band.
 
     Args:
@@ -122,8 +137,8 @@ def zero_backlash_shift(design: Design, errors: AssemblyErrors, steps: int, shif
         ``(s_zero, (s_overlap, s_zero))`` in mm: the shift with largest backlash 0, and the
         shift with smallest backlash 0 (the last without overlap at any step).
     """
-    fixed = {f: sections[(0, f)] for f in ("A", "B")}
-    moved = {f: sections[(1, f)] for f in ("A", "B")}
+    fixed: dict[str, FloatArray] = {f: sections[(0, f)] for f in FLANKS}
+    moved: dict[str, FloatArray] = {f: sections[(1, f)] for f in FLANKS}
     func = backlash_of_shift(design, errors, steps, fixed)
     s_zero, s_overlap = _roots(func, shift, _backlash(fixed, moved))
     return s_zero, (s_overlap, s_zero)

@@ -18,21 +18,30 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
+from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
-from ..geometry.errors import DesignError
+from ..geometry.errors import ArgumentError
 from ..geometry.limits import END_MARGIN
-from ..geometry.meshing import reach_angle
+from ..geometry.numbers import Range, number_problem
+from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
+from ..geometry.units import ARCSEC, finite_or_none
 from ..geometry.wheel import roller_number
-from .errors import AssemblyErrors, errors_from_mapping
-from .gap import (CONSTRAINTS, EDGE_TOL_MM, TurnProblem, min_over_q, min_turn, turn_function,
-                  u_grid)
-from .placement import ARCSEC, Placement, worm_surfaces
+from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
+from .gap import (CONSTRAINTS, EDGE_TOL_MM, Turn, TurnProblem, min_over_q, min_turn,
+                  turn_function, u_grid)
+from .placement import Placement, Surface, worm_surfaces
+from .rollers import Rollers, surface_turns
+from .split import zero_backlash_shift
+from ..geometry.choices import Layout
+
+FloatArray = NDArray[np.float64]
 
 DEFAULT_STEPS = 360
 MAX_STEPS = 100_000
@@ -40,7 +49,14 @@ JAM_TOL_ARCSEC = 0.01
 """A backlash below ``-JAM_TOL_ARCSEC`` is an overlap: the assembly jams."""
 LINE_TOL_ARCSEC = 1e-3
 """A contact whose ``g`` varies less than this along the roller is a line contact, not an edge."""
-REACH_MARGIN = math.radians(3.0)  # rollers this far beyond the nominal reach are tried too
+
+TCA_RANGES: dict[str, Range] = {
+    "steps": Range(1, MAX_STEPS),
+    "split_shift": Range(-1.0, 1.0, unit="mm"),
+}
+"""Allowed values of :func:`tca`'s arguments (``steps`` an integer); the command line's
+``--steps`` and ``--split-shift`` are checked against the same (:func:`check_steps`,
+:func:`check_split_shift`). The assembly errors' ranges: :data:`.errors.ERROR_RANGES`."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,14 +88,14 @@ class TcaResult:
         layout: The design's layout, ``single`` or ``split``.
     """
 
-    phi1: np.ndarray
-    te_arcsec: dict
-    backlash_arcsec: np.ndarray
-    roller: dict
-    u_mm: dict
-    theta_deg: dict
-    edge: dict
-    edge_kind: dict
+    phi1: FloatArray
+    te_arcsec: dict[str, FloatArray]
+    backlash_arcsec: FloatArray
+    roller: dict[str, NDArray[np.int_]]
+    u_mm: dict[str, FloatArray]
+    theta_deg: dict[str, FloatArray]
+    edge: dict[str, NDArray[np.bool_]]
+    edge_kind: dict[str, tuple[str, ...]]
     errors: AssemblyErrors
     split_shift_mm: float = 0.0
     zero_backlash_shift_mm: float | None = None
@@ -97,7 +113,7 @@ class TcaResult:
         return float(np.max(self.backlash_arcsec))
 
     @property
-    def te_peak_to_peak_arcsec(self) -> dict:
+    def te_peak_to_peak_arcsec(self) -> dict[str, float]:
         """Flank -> peak-to-peak transmission error over the cycle, arcsec."""
         return {f: float(np.ptp(v)) for f, v in self.te_arcsec.items()}
 
@@ -111,12 +127,10 @@ class TcaResult:
         """Some contact of either flank sits on a boundary of the working zone."""
         return bool(any(np.any(v) for v in self.edge.values()))
 
-    def summary(self) -> dict:
+    def summary(self) -> dict[str, Any]:
         """The JSON summary ``rollerworm tca`` prints (``null`` where a flank has no contact)."""
-        def num(x):
-            return float(x) if math.isfinite(x) else None
-
-        out = dict(
+        num = finite_or_none
+        out: dict[str, Any] = dict(
             backlash_arcsec=dict(min=num(self.backlash_min_arcsec),
                                  max=num(self.backlash_max_arcsec)),
             transmission_error_arcsec={f: dict(peak_to_peak=num(v),
@@ -127,7 +141,7 @@ class TcaResult:
             split_shift_mm=self.split_shift_mm, steps=len(self.phi1), layout=self.layout)
         if self.zero_backlash_shift_mm is not None:
             out["zero_backlash_shift_mm"] = self.zero_backlash_shift_mm
-            out["shift_range_mm"] = list(self.shift_range_mm)
+            out["shift_range_mm"] = list(self.shift_range_mm or ())
         return out
 
 
@@ -135,32 +149,35 @@ def check_errors(design: Design, errors: AssemblyErrors) -> None:
     """Refuse errors this model cannot answer for ``design``.
 
     Raises:
-        DesignError: ``wheel_axial`` at or below ``-END_MARGIN R`` puts the roller ends on the
-            groove floor, which is not a flank; ``roller_radius`` at or below ``-R``.
+        ArgumentError: Naming ``errors["wheel_axial"]`` at or below ``-END_MARGIN R`` (the
+            roller ends on the groove floor, which is not a flank) or ``errors["roller_radius"]``
+            at or below ``-R``.
     """
     floor = -END_MARGIN * design.R
     if errors.wheel_axial <= floor:
-        raise DesignError(f"--error wheel_axial={errors.wheel_axial:g} mm puts the roller ends "
-                          f"on the groove floor (must be > {floor:.4g} mm, -{END_MARGIN:g} R)",
-                          "wheel_axial")
+        raise ArgumentError('errors["wheel_axial"]', errors.wheel_axial,
+                            f"puts the roller ends on the groove floor (must be > {floor:.4g} "
+                            f"mm, -{END_MARGIN:g} R)", "mm", f"{errors.wheel_axial:g}")
     if errors.roller_radius <= -design.R:
-        raise DesignError(f"--error roller_radius={errors.roller_radius:g} mm leaves no roller "
-                          f"(R = {design.R:g} mm)", "roller_radius")
+        raise ArgumentError('errors["roller_radius"]', errors.roller_radius,
+                            f"leaves no roller (R = {design.R:g} mm)", "mm",
+                            f"{errors.roller_radius:g}")
 
 
-def check_steps(steps) -> int:
-    """Validate the number of worm angles per pitch.
+def check_steps(steps: Any) -> int:
+    """Validate the number of worm angles per pitch (:data:`TCA_RANGES`).
 
     Raises:
-        DesignError: Naming ``--steps`` unless an integer in ``1..MAX_STEPS``.
+        ArgumentError: Naming ``steps`` unless an integer in ``1..MAX_STEPS``.
     """
+    allowed = TCA_RANGES["steps"]
     if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) \
-            or not 1 <= steps <= MAX_STEPS:
-        raise DesignError(f"--steps {steps!r} is out of range [1, {MAX_STEPS}]", "--steps")
+            or not allowed.contains(float(steps)):
+        raise ArgumentError("steps", steps, f"is out of range {allowed.text()}")
     return int(steps)
 
 
-def check_split_shift(shift, layout: str | None = None) -> float:
+def check_split_shift(shift: Any, layout: str | None = None) -> float:
     """Validate the axial shift of split section B (mm): finite, within +-1 mm, split only.
 
     Args:
@@ -168,96 +185,60 @@ def check_split_shift(shift, layout: str | None = None) -> float:
         layout: The design's layout; ``None`` checks the value alone.
 
     Raises:
-        DesignError: Naming ``--split-shift``.
+        ArgumentError: Naming ``split_shift``.
     """
-    try:
-        x = float(shift)
-    except (TypeError, ValueError):
-        raise DesignError(f"--split-shift {shift!r} is not a number", "--split-shift") from None
-    if not math.isfinite(x) or abs(x) > 1.0:
-        raise DesignError(f"--split-shift {shift!r} mm is out of range [-1, 1] mm",
-                          "--split-shift")
-    if x and layout is not None and layout != "split":
-        raise DesignError(f"--split-shift {x:g} mm needs layout = split (the design is "
-                          f"{layout})", "--split-shift")
+    allowed = TCA_RANGES["split_shift"]
+    x, reason = number_problem(shift, allowed)
+    if reason == "is not a number":
+        raise ArgumentError("split_shift", shift, reason)
+    if reason is not None:  # NaN and inf read as out of range
+        raise ArgumentError("split_shift", shift,
+                            f"is out of range {allowed.text()} {allowed.unit}", allowed.unit)
+    if x and layout is not None and layout != Layout.SPLIT:
+        raise ArgumentError("split_shift", x, f"needs layout = split (the design is {layout})",
+                            allowed.unit, f"{x:g}")
     return x
 
 
+Contact = tuple[Turn, int, int]
+"""The first contact of one step: the :class:`~.gap.Turn` solved, its item, its model roller."""
+
+
 @dataclass(frozen=True)
-class _Rollers:
-    """The (step, roller) pairs within reach, flattened (model roller index ``j``)."""
+class _FlankTurns:
+    """:func:`_per_flank`'s answer.
 
-    step: np.ndarray
-    j: np.ndarray
-    p: np.ndarray
-    psi: np.ndarray
-
-    @classmethod
-    def of(cls, design: Design, phi1: np.ndarray, index: float = 0.0) -> "_Rollers":
-        """Rollers at worm angles ``phi1``; model roller 0 placed ``index`` (rad) ahead."""
-        env = design.envelope
-        phi2 = env.wheel_angle(phi1[:, None], np.arange(design.z2)[None, :], design.z2)
-        k, j = np.nonzero(np.abs(phi2) <= reach_angle(design) + REACH_MARGIN)
-        nominal = phi2[k, j]
-        return cls(k, j, nominal / design.i21, nominal + np.where(j == 0, index, 0.0))
-
-
-def _surface_turns(design, placement, surface, rollers, steps, pitches: int = 1):
-    """Per step: the best turn over the rollers on one surface.
-
-    The rollers are solved once over the first pitch, without the index error. Over a whole
-    wheel turn (``pitches = Z2``) the roller standing at first-pitch roller ``m``'s place in
-    pitch ``m`` is roller 0, whose index error shifts its turn exactly by the error.
-
-    Returns:
-        ``(best, pick, turn, model_roller)``: ``best`` (pitches * steps,) smallest ``g`` (rad),
-        ``pick`` the item index making it (-1 none), the :class:`Turn` of the items, and the
-        model roller index of the picked item per step.
+    Attributes:
+        flanks: Flank -> (signed turn per step (rad), per step its :data:`Contact` or ``None``).
+        sections: (section, flank) -> signed turn per step of that section alone (rad).
     """
-    prob = TurnProblem(design, placement, surface, rollers.p, rollers.psi)
-    t = min_turn(prob)
-    best = np.full(pitches * steps, np.inf)
-    pick = np.full(pitches * steps, -1)
-    model = np.full(pitches * steps, -1)
-    for m in range(pitches):
-        g = t.g
-        if placement.index:
-            g = np.where(rollers.j == m % design.z2, g - prob.sign * placement.index, g)
-        b = np.full(steps, np.inf)
-        np.minimum.at(b, rollers.step, g)
-        hit = np.isfinite(g) & (g == b[rollers.step])
-        sl = slice(m * steps, (m + 1) * steps)
-        pk = np.full(steps, -1)
-        pk[rollers.step[hit]] = np.nonzero(hit)[0]
-        best[sl], pick[sl] = b, pk
-        model[sl] = np.where(pk >= 0, np.mod(rollers.j[pk] - m, design.z2), -1)
-    return best, pick, t, model
+
+    flanks: dict[str, tuple[FloatArray, list[Contact | None]]]
+    sections: dict[tuple[int, str], FloatArray]
 
 
-def _per_flank(design, placement, surfaces, rollers, steps, pitches: int = 1):
-    """Flank -> (signed turn per step (rad), per step ``(Turn, item, model roller)`` or None).
-
-    Also ``out["sections"]``: (section, flank) -> signed turn per step of that section alone.
-    """
-    out = {"sections": {}}
+def _per_flank(design: Design, placement: Placement, surfaces: list[Surface], rollers: Rollers,
+               steps: int, pitches: int = 1) -> _FlankTurns:
+    """Per flank the first contact at each step over every section's surface of that flank."""
+    out = _FlankTurns({}, {})
     for flank in FLANKS:
         best = np.full(pitches * steps, np.inf)
-        rec = [None] * (pitches * steps)
+        rec: list[Contact | None] = [None] * (pitches * steps)
         for s in surfaces:
             if s.flank != flank:
                 continue
-            b, pick, t, model = _surface_turns(design, placement, s, rollers, steps, pitches)
-            out["sections"][(s.section, flank)] = (1.0 if flank == "A" else -1.0) * b
+            b, pick, t, model = surface_turns(design, placement, s, rollers, steps, pitches)
+            out.sections[(s.section, flank)] = flank_sign(flank) * b
             better = b < best
             best = np.where(better, b, best)
             for k in np.nonzero(better)[0]:
                 rec[k] = (t, int(pick[k]), int(model[k]))
-        sign = 1.0 if flank == "A" else -1.0
-        out[flank] = (sign * best, rec)
+        sign = flank_sign(flank)
+        out.flanks[flank] = (sign * best, rec)
     return out
 
 
-def tca(design, errors: Mapping[str, float] | AssemblyErrors | None = None,
+def tca(design: Design | DriveParams, errors: ErrorsArgument = None,
         steps: int = DEFAULT_STEPS, split_shift: float = 0.0,
         find_shift: bool = True) -> TcaResult:
     """Tooth contact analysis of ``design`` under assembly ``errors`` over one wheel pitch.
@@ -277,8 +258,9 @@ def tca(design, errors: Mapping[str, float] | AssemblyErrors | None = None,
         The frozen :class:`TcaResult`.
 
     Raises:
-        DesignError: Bad errors (:func:`errors_from_mapping`, :func:`check_errors`), steps
-            outside ``1..MAX_STEPS``, a split shift on a single worm.
+        ArgumentError: Bad errors (:func:`errors_from_mapping`, :func:`check_errors`), steps
+            outside ``1..MAX_STEPS``, a split shift on a single worm (:data:`TCA_RANGES`).
+        DesignError: A design that cannot give a working drive.
     """
     design = as_design(design)
     errors = errors_from_mapping(errors)
@@ -288,15 +270,19 @@ def tca(design, errors: Mapping[str, float] | AssemblyErrors | None = None,
     placement = Placement.of(design, errors)
     pitches = design.z2 if placement.index else 1
     phi1 = np.arange(steps * pitches) * (2 * math.pi / design.z1) / steps
-    rollers = _Rollers.of(design, phi1[:steps])
+    rollers = Rollers.of(design, phi1[:steps])
     surfaces = worm_surfaces(design, placement, split_shift)
-    flanks = _per_flank(design, placement, surfaces, rollers, steps, pitches)
-    sections = flanks.pop("sections")
+    solved = _per_flank(design, placement, surfaces, rollers, steps, pitches)
 
-    te, roller, u_mm, theta, edge, kind = {}, {}, {}, {}, {}, {}
+    te: dict[str, FloatArray] = {}
+    roller: dict[str, NDArray[np.int_]] = {}
+    u_mm: dict[str, FloatArray] = {}
+    theta: dict[str, FloatArray] = {}
+    edge: dict[str, NDArray[np.bool_]] = {}
+    kind: dict[str, tuple[str, ...]] = {}
     line_tol = LINE_TOL_ARCSEC * ARCSEC
     n = len(phi1)
-    for flank, (turn, rec) in flanks.items():
+    for flank, (turn, rec) in solved.flanks.items():
         te[flank] = turn / ARCSEC
         roller[flank] = np.zeros(n, int)
         u_mm[flank] = np.full(n, np.nan)
@@ -316,18 +302,21 @@ def tca(design, errors: Mapping[str, float] | AssemblyErrors | None = None,
                 kinds[k] = CONSTRAINTS[active[0]]
         kind[flank] = tuple(kinds)
     backlash = te["A"] - te["B"]
-    zero_shift = shift_range = None
-    if design.layout == "split" and find_shift:
-        from .split import zero_backlash_shift
-
+    zero_shift: float | None = None
+    shift_range: tuple[float, float] | None = None
+    if design.layout == Layout.SPLIT and find_shift:
         zero_shift, shift_range = zero_backlash_shift(design, errors, steps, split_shift,
-                                                      sections)
+                                                      solved.sections)
     return TcaResult(phi1, te, backlash, roller, u_mm, theta, edge, kind, errors,
                      float(split_shift), zero_shift, shift_range, design.layout)
 
 
-def contact_gaps(design, errors: Mapping[str, float] | AssemblyErrors | None, phi1: float,
-                 flank: str, n_u: int = 41, split_shift: float = 0.0):
+ContactGap = tuple[int, FloatArray, FloatArray]
+"""One roller's line of :func:`contact_gaps`: roller number, heights on it (mm), gaps (mm)."""
+
+
+def contact_gaps(design: Design | DriveParams, errors: ErrorsArgument, phi1: float,
+                 flank: str, n_u: int = 41, split_shift: float = 0.0) -> list[ContactGap]:
     """Initial normal gap along each roller's contact line, relative to the first contact.
 
     The wheel is turned to its first contact with ``flank`` at worm angle ``phi1`` (the
@@ -355,13 +344,13 @@ def contact_gaps(design, errors: Mapping[str, float] | AssemblyErrors | None, ph
     errors = errors_from_mapping(errors)
     check_errors(design, errors)
     if flank not in FLANKS:
-        raise ValueError(f"flank must be 'A' or 'B', got {flank!r}")
+        raise ArgumentError("flank", flank, "is not 'A' or 'B'")
     placement = Placement.of(design, errors)
-    rollers = _Rollers.of(design, np.array([float(phi1)]), placement.index)
+    rollers = Rollers.of(design, np.array([float(phi1)]), placement.index)
     grid = u_grid(design, n_u)
-    sign = 1.0 if flank == "A" else -1.0
-    first = np.inf
-    lines = []
+    sign = flank_sign(flank)
+    first = math.inf
+    lines: list[tuple[FloatArray, NDArray[np.bool_], FloatArray, FloatArray, FloatArray]] = []
     for s in worm_surfaces(design, placement, split_shift):
         if s.flank != flank:
             continue
@@ -372,7 +361,7 @@ def contact_gaps(design, errors: Mapping[str, float] | AssemblyErrors | None, ph
         lines.append((g, np.all(c > EDGE_TOL_MM, axis=-1), h, x_m, y_m))
     if not math.isfinite(first):
         return []
-    out = {}
+    out: dict[int, ContactGap] = {}
     for g, inside, h, x_m, y_m in lines:
         for col, j in enumerate(rollers.j):
             ok = inside[:, col] & np.isfinite(g[:, col])

@@ -14,28 +14,57 @@ from __future__ import annotations
 import logging
 import os
 import re
-from typing import Callable, Iterable, Iterator
+from typing import Any, Callable, Iterable, Iterator
 
-from ..geometry.errors import DesignError
+from ..geometry.errors import ArgumentError, RollerwormError
 
 CONNECT_TIMEOUT_S = 20.0
-"""How long to try to reach a ``--scheduler`` and to wait for its first worker, s."""
+"""How long to try to reach a ``scheduler`` and to wait for its first worker, s."""
 
 _ADDRESS = re.compile(r"^(tcp|tls|inproc|ws|wss)://[^\s/]+(:\d+)?/?$")
 
 
+class ClusterError(RollerwormError):
+    """A dask scheduler that cannot be reached, or has no worker in time.
+
+    ``str(exc)`` is ``f"scheduler {scheduler!r} {reason}"``; the command line shows it with
+    ``--scheduler`` (:func:`rollerworm.cli.flags.render`). Picklable.
+
+    Attributes:
+        argument: ``"scheduler"``, the argument of :class:`Executor` naming it.
+        value: The scheduler address as given.
+        reason: What went wrong, e.g. ``"cannot be reached: ..."``.
+    """
+
+    argument = "scheduler"
+
+    def __init__(self, scheduler: Any, reason: str) -> None:
+        self.value = scheduler
+        self.reason = reason
+        super().__init__(f"{self.argument} {self.shown_value} {reason}")
+
+    @property
+    def shown_value(self) -> str:
+        """The address as the message shows it (its ``repr``)."""
+        return repr(self.value)
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return type(self), (self.value, self.reason)
+
+
 def check_scheduler_address(text: str) -> str:
-    """Check the form of ``--scheduler`` (``tcp://HOST:PORT``; a bare ``HOST:PORT`` gets tcp).
+    """Check the form of a scheduler address (``tcp://HOST:PORT``; a bare ``HOST:PORT`` gets
+    tcp).
 
     Raises:
-        DesignError: Naming ``--scheduler``.
+        ArgumentError: Naming ``scheduler`` (the command line's ``--scheduler``).
     """
     address = text.strip()
     if "://" not in address:
         address = f"tcp://{address}"
     if not _ADDRESS.match(address):
-        raise DesignError(f"--scheduler {text!r} is not a scheduler address such as "
-                          "tcp://127.0.0.1:8786", "--scheduler")
+        raise ArgumentError("scheduler", text, "is not a scheduler address such as "
+                            "tcp://127.0.0.1:8786")
     return address
 
 
@@ -52,11 +81,12 @@ class Executor:
         workers: Worker processes of the local cluster (default one per core).
 
     Raises:
-        DesignError: Naming ``--scheduler`` when it cannot be reached or has no worker
-            within :data:`CONNECT_TIMEOUT_S`.
+        ArgumentError: Naming ``scheduler`` when it is not an address.
+        ClusterError: When the scheduler cannot be reached or has no worker within
+            :data:`CONNECT_TIMEOUT_S`.
     """
 
-    def __init__(self, scheduler: str | None = None, workers: int | None = None):
+    def __init__(self, scheduler: str | None = None, workers: int | None = None) -> None:
         from distributed import Client, LocalCluster
 
         self.cluster = None
@@ -77,15 +107,13 @@ class Executor:
         try:
             self.client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s")
         except (OSError, TimeoutError) as exc:
-            raise DesignError(f"--scheduler {scheduler!r} cannot be reached: {exc}",
-                              "--scheduler") from None
+            raise ClusterError(scheduler, f"cannot be reached: {exc}") from None
         try:
             self.client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
         except TimeoutError:
             self.client.close()
-            raise DesignError(f"--scheduler {scheduler!r} has no worker after "
-                              f"{CONNECT_TIMEOUT_S:g} s; start one with 'dask worker "
-                              f"{address}'", "--scheduler") from None
+            raise ClusterError(scheduler, f"has no worker after {CONNECT_TIMEOUT_S:g} s; start "
+                               f"one with 'dask worker {address}'") from None
 
     @property
     def address(self) -> str:
@@ -105,11 +133,11 @@ class Executor:
         """Workers connected now."""
         return len(self.client.scheduler_info(n_workers=-1)["workers"])
 
-    def submit(self, fn: Callable, *args):
+    def submit(self, fn: Callable[..., Any], *args: Any) -> Any:
         """Run ``fn(*args)`` on a worker; returns its future (``.result()`` waits)."""
         return self.client.submit(fn, *args, pure=False)
 
-    def as_completed(self, futures: Iterable) -> Iterator:
+    def as_completed(self, futures: Iterable[Any]) -> Iterator[Any]:
         """The futures in the order they finish (done, errored or cancelled)."""
         from distributed import as_completed
 
@@ -121,14 +149,14 @@ class Executor:
         if self.cluster is not None:
             self.cluster.close()
 
-    def __enter__(self) -> "Executor":
+    def __enter__(self) -> Executor:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
 
-def task_error(future) -> str | None:
+def task_error(future: Any) -> str | None:
     """Why a finished future has no result (``"KilledWorker: ..."``), or ``None``.
 
     Works for dask futures and for :mod:`concurrent.futures` ones alike.

@@ -24,19 +24,16 @@ name                        unit   default   definition
 
 The lubrication angle and the induced curvature are those of
 :mod:`rollerworm.geometry.performance` (``docs/model.md`` section 4), with the roller fixed on
-the wheel as in the seed paper. The last three call modules of other subsystems, imported
-when the objective is chosen; one that is not installed is refused with one line naming the
-objective and the missing package. The load objectives need ``--torque`` and ``--speed``.
+the wheel as in the seed paper. The last three call the contact and load subsystems,
+imported when a trial first needs them. The load objectives need ``--torque`` and ``--speed``.
 """
 
 from __future__ import annotations
 
 import functools
-import importlib
-import importlib.util
 import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Literal
 
 import numpy as np
 
@@ -44,11 +41,13 @@ from ..geometry.design import Design
 from ..geometry.errors import DesignError
 from ..geometry.meshing import rollers_in_mesh_over_pitch
 from ..geometry.performance import analyze_mesh
+from ..geometry.choices import RollerSpin
 
 N_PHI1 = 8
 """Worm angles, evenly spread over one wheel pitch, at which the contact lines are analysed."""
 
-DIRECTIONS = {"max": "maximize", "min": "minimize"}
+DIRECTIONS: dict[str, Literal["maximize", "minimize"]] = {"max": "maximize",
+                                                         "min": "minimize"}
 
 
 @dataclass(frozen=True)
@@ -63,7 +62,7 @@ class TrialSettings:
 
     torque_nm: float | None = None
     speed_rpm: float | None = None
-    roller_spin: str = "fixed"
+    roller_spin: str = RollerSpin.FIXED
 
 
 class Measures:
@@ -88,15 +87,17 @@ class Measures:
     @functools.cached_property
     def load(self):
         """The load analysis at the settings' torque and speed (issue 15's module)."""
-        module = importlib.import_module("rollerworm.load.analysis")
-        return module.load_analysis(self.design, self.settings.torque_nm,
-                                    self.settings.speed_rpm, errors=None,
-                                    roller_spin=self.settings.roller_spin)
+        from ..load.analysis import load_analysis
+
+        return load_analysis(self.design, self.settings.torque_nm, self.settings.speed_rpm,
+                             errors=None, roller_spin=self.settings.roller_spin)
 
     @functools.cached_property
     def sensitivity(self):
         """The assembly-error sensitivity (issue 13's module)."""
-        return importlib.import_module("rollerworm.contact.sensitivity").sensitivity(self.design)
+        from ..contact.sensitivity import sensitivity
+
+        return sensitivity(self.design)
 
 
 def _lubrication_angle_mean(m: Measures) -> float:
@@ -124,7 +125,6 @@ class Objective:
         direction: Default direction, ``"max"`` or ``"min"``.
         label: Axis label.
         compute: Design measures -> value.
-        module: The rollerworm module it needs beyond the geometry (``""``: none).
         needs_load: Needs ``--torque`` and ``--speed``.
     """
 
@@ -133,12 +133,7 @@ class Objective:
     direction: str
     label: str
     compute: Callable[[Measures], float]
-    module: str = ""
     needs_load: bool = False
-
-    def available(self) -> bool:
-        """Whether the module it calls is installed."""
-        return not self.module or importlib.util.find_spec(self.module) is not None
 
 
 OBJECTIVES = {o.name: o for o in (
@@ -150,13 +145,12 @@ OBJECTIVES = {o.name: o for o in (
               _induced_curvature_max),
     Objective("worm_length", "mm", "min", "worm length", lambda m: float(m.design.worm_length)),
     Objective("backlash_sensitivity", "", "min", "largest backlash sensitivity",
-              lambda m: float(m.sensitivity.max_backlash_sensitivity),
-              module="rollerworm.contact.sensitivity"),
+              lambda m: float(m.sensitivity.max_backlash_sensitivity)),
     Objective("hertz_pressure_max", "MPa", "min", "largest Hertz pressure",
-              lambda m: float(m.load.hertz_pressure_max_mpa), module="rollerworm.load.analysis",
+              lambda m: float(m.load.hertz_pressure_max_mpa),
               needs_load=True),
     Objective("film_parameter_min", "", "max", "smallest film parameter",
-              lambda m: float(m.load.film_parameter_min), module="rollerworm.load.analysis",
+              lambda m: float(m.load.film_parameter_min),
               needs_load=True),
 )}
 
@@ -203,10 +197,10 @@ def parse_goals(texts, settings: TrialSettings) -> tuple[Goal, ...]:
         The goals, in the given order.
 
     Raises:
-        DesignError: Naming ``--objective`` (unknown name or direction, repeated objective,
-            missing module) or ``--torque`` / ``--speed`` (needed and not given).
+        DesignError: Naming ``--objective`` (unknown name or direction, repeated objective)
+            or ``--torque`` / ``--speed`` (needed and not given).
     """
-    goals = []
+    goals: list[Goal] = []
     for text in texts or DEFAULT_OBJECTIVES:
         name, sep, direction = text.partition(":")
         name = name.strip()
@@ -220,10 +214,6 @@ def parse_goals(texts, settings: TrialSettings) -> tuple[Goal, ...]:
                               "--objective")
         if any(g.name == name for g in goals):
             raise DesignError(f"--objective {name} is given twice", "--objective")
-        if not objective.available():
-            package = ".".join(objective.module.split(".")[:2])
-            raise DesignError(f"objective {name} needs {package}, not available",
-                              "--objective")
         if objective.needs_load:
             for option, value in (("--torque", settings.torque_nm),
                                   ("--speed", settings.speed_rpm)):

@@ -32,7 +32,7 @@ from ..geometry.params import DriveParams
 from .executor import task_error
 from .objectives import DIRECTIONS, Goal, TrialSettings
 from .space import Dimension, Space
-from .trial import COMPLETE, FAILED, TrialResult, evaluate_trial
+from .trial import COMPLETE, FAILED, Outcome, TrialResult, evaluate_trial
 
 STUDY_NAME = "explore"
 STORAGE_FILE = "study.db"
@@ -74,11 +74,11 @@ class SearchSpec:
 
 def distribution(dim: Dimension):
     """The optuna distribution of one searched key."""
-    from optuna.distributions import (CategoricalDistribution, FloatDistribution,
-                                      IntDistribution)
+    from optuna.distributions import CategoricalDistribution, FloatDistribution, IntDistribution
 
     if dim.choices:
         return CategoricalDistribution(dim.choices)
+    assert dim.low is not None and dim.high is not None  # a range, not choices
     if dim.integer:
         return IntDistribution(int(dim.low), int(dim.high), step=int(dim.step or 1))
     return FloatDistribution(float(dim.low), float(dim.high), step=dim.step)
@@ -150,13 +150,31 @@ def check_resumable(path: str | Path, spec: SearchSpec) -> bool:
     return True
 
 
-def _result(trial) -> TrialResult:
-    """The :class:`TrialResult` stored with a finished optuna trial."""
-    attrs = trial.user_attrs.get(_OUTCOME, {})
-    state = attrs.get("state", COMPLETE if trial.values else FAILED)
+def _outcome_key(number: int) -> str:
+    """The study's user attribute holding trial ``number``'s outcome."""
+    return f"{_OUTCOME}:{number}"
+
+
+def _result(trial, outcomes: dict) -> TrialResult:
+    """The :class:`TrialResult` stored with a finished optuna trial.
+
+    Args:
+        trial: The finished trial.
+        outcomes: The study's user attributes (:func:`_outcome_key` of each told trial; a
+            study of an earlier version kept the outcome in the trial's own attributes).
+    """
+    attrs = outcomes.get(_outcome_key(trial.number), trial.user_attrs.get(_OUTCOME, {}))
+    state = Outcome(attrs.get("state", COMPLETE if trial.values else FAILED))
     return TrialResult(trial.number, dict(trial.params), state,
                        tuple(trial.values) if state == COMPLETE else None,
                        attrs.get("reason", ""), attrs.get("seconds", 0.0))
+
+
+def stored_results(study) -> list[TrialResult]:
+    """The :class:`TrialResult` of every finished trial of an optuna ``study``, by number."""
+    outcomes = study.user_attrs
+    return [_result(t, outcomes) for t in study.get_trials(deepcopy=False)
+            if t.state.is_finished()]
 
 
 def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
@@ -177,17 +195,16 @@ def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
         Every finished trial of the study, by number.
     """
     import optuna
-    from optuna.trial import Trial, TrialState
+    from optuna.trial import TrialState
 
     _quiet_optuna()
     study = optuna.create_study(
-        study_name=STUDY_NAME, storage=_storage(storage), load_if_exists=True,
+        study_name=STUDY_NAME, storage=_storage(Path(storage)), load_if_exists=True,
         directions=[DIRECTIONS[g.direction] for g in spec.goals])
     if _IDENTITY not in study.user_attrs:
         study.set_user_attr(_IDENTITY, spec.identity())
     dists = {d.key: distribution(d) for d in spec.space.dimensions}
-    done = {t.number: _result(t) for t in study.get_trials(deepcopy=False)
-            if t.state.is_finished()}
+    done = {r.number: r for r in stored_results(study)}
     if progress:
         for n in sorted(done):
             progress(done[n])
@@ -212,10 +229,10 @@ def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
                                  TrialResult(t.number, dict(t.params), FAILED, reason=error))
         for t in batch:  # told in trial order: the next batch sees the same study
             r = results[t.number]
-            # one user attribute, one commit (Trial: the public handle of a stored trial)
-            Trial(study, t._trial_id).set_user_attr(
-                _OUTCOME, {"state": r.state, "reason": r.reason, "seconds": r.seconds})
-            if r.state == COMPLETE:
+            # one user attribute of the study, one commit, keyed by the trial's number
+            study.set_user_attr(_outcome_key(t.number),
+                                {"state": r.state, "reason": r.reason, "seconds": r.seconds})
+            if r.state == COMPLETE and r.values is not None:
                 study.tell(t.number, list(r.values))
             else:
                 study.tell(t.number, state=TrialState.FAIL)

@@ -2,7 +2,8 @@
 
 :func:`evaluate_trial` is the task a dask worker runs. It never raises for a design that
 cannot work: a :class:`~rollerworm.geometry.errors.DesignError` (from the design rules or from
-an objective) makes the trial *infeasible* and keeps the reason; any other exception makes it
+an objective) or an :class:`~rollerworm.geometry.errors.ArgumentError` (an operating point the
+load analysis refuses) makes the trial *infeasible* and keeps the reason; any other exception makes it
 *failed* with the exception's type and message.
 """
 
@@ -11,14 +12,23 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from enum import StrEnum
 
-from ..geometry.errors import DesignError
+from ..geometry.errors import ArgumentError, DesignError
 from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from .objectives import Goal, TrialSettings, evaluate_goals
 
-COMPLETE, INFEASIBLE, FAILED = "complete", "infeasible", "failed"
-STATES = (COMPLETE, INFEASIBLE, FAILED)
+class Outcome(StrEnum):
+    """How a trial ended (its value is what ``trials.csv`` and ``explore.json`` show)."""
+
+    COMPLETE = "complete"
+    INFEASIBLE = "infeasible"
+    FAILED = "failed"
+
+
+COMPLETE, INFEASIBLE, FAILED = Outcome.COMPLETE, Outcome.INFEASIBLE, Outcome.FAILED
+STATES = tuple(Outcome)
 
 
 @dataclass(frozen=True)
@@ -36,7 +46,7 @@ class TrialResult:
 
     number: int
     params: dict
-    state: str
+    state: Outcome
     values: tuple[float, ...] | None = None
     reason: str = ""
     seconds: float = 0.0
@@ -76,7 +86,7 @@ def evaluate_trial(number: int, base: DriveParams, params: dict, goals: tuple[Go
     try:
         design = resolve(design_params(base, params))
         values = evaluate_goals(design, goals, settings)
-    except DesignError as exc:
+    except (DesignError, ArgumentError) as exc:  # a design or an operating point refused
         return result(INFEASIBLE, reason=str(exc))
     except Exception as exc:  # noqa: BLE001 - the trial records it; the search goes on
         return result(FAILED, reason=f"{type(exc).__name__}: {exc}")

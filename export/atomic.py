@@ -7,8 +7,10 @@ import os
 import secrets
 from pathlib import Path
 
+from ..geometry.errors import RollerwormError
 
-class OutputError(OSError):
+
+class OutputError(RollerwormError, OSError):
     """A file could not be written completely (disk full, I/O error, a writer that failed).
 
     The message is one line naming the file and the reason. The command line exits 1 on it:

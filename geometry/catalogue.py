@@ -14,11 +14,18 @@ import functools
 import io
 from dataclasses import dataclass
 from importlib import resources
+from typing import TYPE_CHECKING
+
+from .choices import RollerKind
+
+if TYPE_CHECKING:
+    from .params import DriveParams
 
 NO_ROLLER = "none"
 """Design-file value of ``roller`` for a plain pin-mounted cylinder (no catalogue part)."""
 
-LIFE_EXPONENTS = {"cam_follower": 10.0 / 3.0, "ball_bearing": 3.0}
+LIFE_EXPONENTS: dict[RollerKind, float] = {RollerKind.CAM_FOLLOWER: 10.0 / 3.0,
+                                            RollerKind.BALL_BEARING: 3.0}
 """ISO 281 rating-life exponent p of ``L10 = (C/P)^p``: 10/3 roller (needle) bearings, 3 ball."""
 
 
@@ -38,7 +45,7 @@ class CatalogueRoller:
     """
 
     designation: str
-    kind: str
+    kind: RollerKind
     outer_diameter: float
     width: float
     pin_diameter: float
@@ -61,12 +68,12 @@ class CatalogueRoller:
 def catalogue() -> dict[str, CatalogueRoller]:
     """Every catalogue roller, by designation (read once from ``roller_catalogue.csv``)."""
     text = resources.files(__package__).joinpath("roller_catalogue.csv").read_text("utf-8")
-    rows = csv.DictReader(io.StringIO("".join(l for l in text.splitlines(True)
-                                              if not l.startswith("#"))))
+    rows = csv.DictReader(io.StringIO("".join(line for line in text.splitlines(True)
+                                              if not line.startswith("#"))))
     out = {}
     for row in rows:
         out[row["designation"]] = CatalogueRoller(
-            designation=row["designation"], kind=row["kind"],
+            designation=row["designation"], kind=RollerKind(row["kind"]),
             outer_diameter=float(row["outer_diameter_mm"]), width=float(row["width_mm"]),
             pin_diameter=float(row["pin_diameter_mm"]),
             dynamic_load_rating=float(row["dynamic_load_rating_N"]),
@@ -84,7 +91,7 @@ def lookup(designation: str) -> CatalogueRoller | None:
     return None if designation == NO_ROLLER else catalogue()[designation]
 
 
-def roller_warnings(params) -> tuple[str, ...]:
+def roller_warnings(params: DriveParams) -> tuple[str, ...]:
     """Warnings about keys a catalogue roller overrides (the design file's ``roller_radius``).
 
     Args:

@@ -8,8 +8,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from .catalogue import NO_ROLLER
+from .choices import Flank, Layout
 from .envelope import Envelope
 from .params import DriveParams, format_value
 
@@ -34,7 +37,7 @@ class Design:
     u_max: float
     worm_length: float
     hand: int
-    layout: str
+    layout: Layout
     split_gap: float
     min_thread_land: float
     min_roller_gap: float
@@ -66,10 +69,10 @@ class Design:
     def flank_z_range(self, flank: str) -> tuple[float, float]:
         """Axial extent of the worm section on which ``flank`` works, mm (worm frame)."""
         half = self.worm_length / 2
-        if self.layout == "single":
+        if self.layout == Layout.SINGLE:
             return (-half, half)
         g = self.split_gap / 2
-        return (-half, -g) if flank == "A" else (g, half)
+        return (-half, -g) if flank == Flank.A else (g, half)
 
     def flank_offset(self, flank: str) -> float:
         """How far the working ``flank`` lies inside the worm material from eq. (22), mm.
@@ -78,29 +81,31 @@ class Design:
         """
         return self.params.print_clearance
 
-    def sections(self) -> list[tuple[tuple[float, float], dict]]:
+    def sections(self) -> list[tuple[tuple[float, float], dict[str, float]]]:
         """(z range, flank -> offset into the worm material in mm) of each worm section.
 
         Every flank carries the print clearance; the passive flank of a split section carries
         the relief on top. Zero offsets are left out.
         """
         c = self.params.print_clearance
-        if self.layout == "single":
-            offsets = [{"A": c, "B": c}]
+        offsets: list[dict[str, float]]
+        if self.layout == Layout.SINGLE:
+            offsets = [{Flank.A: c, Flank.B: c}]
         else:
             r = self.params.flank_relief
-            offsets = [{"A": c, "B": r + c}, {"A": r + c, "B": c}]
-        ranges = [self.flank_z_range("A")] + ([self.flank_z_range("B")] if self.layout == "split"
-                                               else [])
-        return [(z, {f: v for f, v in off.items() if v}) for z, off in zip(ranges, offsets)]
+            offsets = [{Flank.A: c, Flank.B: r + c}, {Flank.A: r + c, Flank.B: c}]
+        ranges = [self.flank_z_range(Flank.A)] + ([self.flank_z_range(Flank.B)]
+                                                  if self.layout == Layout.SPLIT else [])
+        return [(z, {f: v for f, v in off.items() if v})
+                for z, off in zip(ranges, offsets, strict=True)]
 
-    def with_length(self, worm_length: float) -> "Design":
+    def with_length(self, worm_length: float) -> Design:
         """Copy with another worm length (used by the length rule)."""
         return dataclasses.replace(self, worm_length=worm_length)
 
 
 # resolved value of each rule-derived key, for messages about a key the user left unset
-_RESOLVED = {
+_RESOLVED: dict[str, Callable[[Design], float]] = {
     "worm_reference_radius": lambda d: d.reference_radius,
     "worm_tip_radius": lambda d: d.tip_radius,
     "worm_root_radius": lambda d: d.root_radius,
@@ -115,10 +120,10 @@ _RESOLVED = {
 }
 
 
-def describe_value(design: "Design", name: str) -> str:
+def describe_value(design: Design, name: str) -> str:
     """The value of key ``name`` with its unit; ``(rule)`` marks a value the rules derived."""
     value = getattr(design.params, name)
-    if name == "roller_radius" and design.params.roller != "none":
+    if name == "roller_radius" and design.params.roller != NO_ROLLER:
         return f"{format_value(name, design.R)} (roller {design.params.roller})"
     if value is None and name in _RESOLVED:
         return f"{format_value(name, float(_RESOLVED[name](design)))} (rule)"

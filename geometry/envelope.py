@@ -25,10 +25,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-FLANKS = ("A", "B")
+from .arrays import ArrayLike, FloatArray, Floats
+from .choices import Flank
+
+FLANKS: tuple[Flank, Flank] = (Flank.A, Flank.B)
 
 
-def turned_about_axis(points, angle):
+def turned_about_axis(points: ArrayLike, angle: Floats) -> FloatArray:
     """Points (..., 3) turned by ``angle`` (rad, broadcast against ``points[..., 0]``) about z."""
     points = np.asarray(points, dtype=float)
     c, s = np.cos(angle), np.sin(angle)
@@ -39,7 +42,7 @@ def turned_about_axis(points, angle):
 def _flank_offset(flank: str) -> float:
     if flank not in FLANKS:
         raise ValueError(f"flank must be 'A' or 'B', got {flank!r}")
-    return 0.0 if flank == "A" else np.pi
+    return 0.0 if flank == Flank.A else np.pi
 
 
 @dataclass(frozen=True)
@@ -59,7 +62,7 @@ class Envelope:
     hand: int = 1
 
     # -- roller -> worm transformation -------------------------------------------------------
-    def to_worm(self, p0, phi1, phi2):
+    def to_worm(self, p0: ArrayLike, phi1: Floats, phi2: Floats) -> FloatArray:
         """Map roller points ``p0`` (..., 3) in ``S0`` to the worm frame ``S1``.
 
         Args:
@@ -78,7 +81,7 @@ class Envelope:
         zn = (a + x0) * s2 + y0 * c2
         return np.stack([xn * c1 - z0 * s1, xn * s1 + z0 * c1, self.hand * zn], axis=-1)
 
-    def vector_to_worm(self, d0, phi1, phi2):
+    def vector_to_worm(self, d0: ArrayLike, phi1: Floats, phi2: Floats) -> FloatArray:
         """Map direction vectors (..., 3) from ``S0`` to ``S1`` (no translation)."""
         d0 = np.asarray(d0, dtype=float)
         x0, y0, z0 = d0[..., 0], d0[..., 1], d0[..., 2]
@@ -87,7 +90,8 @@ class Envelope:
         zn = x0 * s2 + y0 * c2
         return np.stack([xn * c1 - z0 * s1, xn * s1 + z0 * c1, self.hand * zn], axis=-1)
 
-    def relative_velocity(self, p0, phi1, phi2):
+    def relative_velocity(self, p0: ArrayLike, phi1: Floats,
+                          phi2: Floats) -> FloatArray:
         """Velocity of roller points relative to the worm, in ``S1``, worm at 1 rad/s (mm/s).
 
         This is ``d r1/d phi1`` with the roller point fixed and ``d phi2/d phi1 = i21``.
@@ -103,7 +107,8 @@ class Envelope:
         vy = xn * c1 - z0 * s1 + dxn * s1
         return np.stack([vx, vy, self.hand * dzn], axis=-1)
 
-    def wheel_angle(self, phi1, roller=0, roller_count: int = 1):
+    def wheel_angle(self, phi1: Floats, roller: Floats = 0,
+                    roller_count: int = 1) -> FloatArray:
         """Wheel angle of roller(s) ``roller`` at worm angle ``phi1``, right-hand model, rad.
 
         Roller ``j`` sits ``2 pi j / Z2`` ahead of roller 0 (``roller_count`` = Z2); the
@@ -114,34 +119,36 @@ class Envelope:
         return np.pi - np.mod(np.pi - phi2, 2 * np.pi)
 
     # -- meshing ------------------------------------------------------------------------------
-    def meshing_function(self, u, theta, phi2):
+    def meshing_function(self, u: Floats, theta: Floats, phi2: Floats) -> FloatArray:
         """Meshing function Phi of eq. (16) (mm/s at 1 rad/s)."""
         return (-u * np.cos(theta) * np.cos(phi2) + u * np.sin(theta) * np.sin(phi2)
                 - self.a * self.i21 * np.sin(theta))
 
-    def theta(self, u, phi2, flank: str = "A"):
+    def theta(self, u: Floats, phi2: Floats, flank: str = Flank.A) -> FloatArray:
         """Contact angle on the roller, closed form of eq. (19), rad."""
         u = np.asarray(u, dtype=float)
         th = np.arctan2(u * np.cos(phi2), u * np.sin(phi2) - self.a * self.i21)
         return th + _flank_offset(flank)
 
-    def roller_point(self, theta, u):
+    def roller_point(self, theta: Floats, u: Floats) -> FloatArray:
         """Roller surface point ``(R cos t, R sin t, u)`` in ``S0``."""
         theta, u = np.broadcast_arrays(np.asarray(theta, float), np.asarray(u, float))
         return np.stack([self.R * np.cos(theta), self.R * np.sin(theta), u], axis=-1)
 
     @staticmethod
-    def roller_normal(theta):
+    def roller_normal(theta: Floats) -> FloatArray:
         """Outward unit normal of the roller in ``S0``."""
         theta = np.asarray(theta, dtype=float)
         return np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], axis=-1)
 
-    def contact_point(self, u, phi1, phi2, flank: str = "A"):
-        """Contact point in ``S1`` of a roller at wheel angle ``phi2`` (rad) at worm angle ``phi1``."""
+    def contact_point(self, u: Floats, phi1: Floats, phi2: Floats,
+                      flank: str = Flank.A) -> FloatArray:
+        """Contact point in ``S1`` of the roller at wheel angle ``phi2``, worm angle ``phi1`` (rad).
+        """
         return self.to_worm(self.roller_point(self.theta(u, phi2, flank), u), phi1, phi2)
 
     # -- the worm flank as an explicit surface r1(u, phi1) ----------------------------------
-    def flank_points(self, u, phi1, flank: str = "A"):
+    def flank_points(self, u: Floats, phi1: Floats, flank: str = Flank.A) -> FloatArray:
         """Worm flank points of eq. (22), shape broadcast(u, phi1) + (3,), mm.
 
         Args:
@@ -152,14 +159,14 @@ class Envelope:
         phi2 = self.i21 * np.asarray(phi1, dtype=float)
         return self.contact_point(u, phi1, phi2, flank)
 
-    def flank_normals(self, u, phi1, flank: str = "A"):
+    def flank_normals(self, u: Floats, phi1: Floats, flank: str = Flank.A) -> FloatArray:
         """Unit normal of the flank: the roller's outward normal, pointing into worm material."""
         u, phi1 = np.broadcast_arrays(np.asarray(u, float), np.asarray(phi1, float))
         phi2 = self.i21 * phi1
         return self.vector_to_worm(self.roller_normal(self.theta(u, phi2, flank)), phi1, phi2)
 
-    def theta_derivatives(self, u, phi2):
-        """Partial derivatives ``(d theta/d u, d theta/d phi2)`` of eq. (19), same for both flanks."""
+    def theta_derivatives(self, u: Floats, phi2: Floats) -> tuple[FloatArray, FloatArray]:
+        """Partial derivatives ``(d theta/d u, d theta/d phi2)`` of eq. (19), both flanks alike."""
         u = np.asarray(u, dtype=float)
         c2, s2 = np.cos(phi2), np.sin(phi2)
         k = self.a * self.i21
@@ -167,7 +174,8 @@ class Envelope:
         d = x * x + y * y
         return -k * c2 / d, (-u * u + k * u * s2) / d
 
-    def flank_derivatives(self, u, phi1, flank: str = "A"):
+    def flank_derivatives(self, u: Floats, phi1: Floats,
+                          flank: str = Flank.A) -> tuple[FloatArray, FloatArray]:
         """Tangent vectors ``(r_u, r_phi1)`` of the flank surface, analytic, shape (..., 3)."""
         u, phi1 = np.broadcast_arrays(np.asarray(u, float), np.asarray(phi1, float))
         phi2 = self.i21 * phi1
@@ -182,11 +190,13 @@ class Envelope:
         r_p = v + r_th * (self.i21 * th_p2)[..., None]
         return r_u, r_p
 
-    def regularity(self, u, phi1, flank: str = "A"):
+    def regularity(self, u: Floats, phi1: Floats, flank: str = Flank.A) -> FloatArray:
         """``|r_u x r_phi1|`` (mm^2/rad): zero on the first-kind limit line (undercut)."""
         r_u, r_p = self.flank_derivatives(u, phi1, flank)
         return np.linalg.norm(np.cross(r_u, r_p), axis=-1)
 
-    def second_kind_function(self, u, phi2, flank: str = "A"):
-        """``Phi_t / i21 = u sin(theta + phi2)`` on the contact line; zero on the second-kind limit."""
+    def second_kind_function(self, u: Floats, phi2: Floats,
+                             flank: str = Flank.A) -> FloatArray:
+        """``Phi_t / i21 = u sin(theta + phi2)`` on the contact line; zero on the second-kind limit.
+        """
         return u * np.sin(self.theta(u, phi2, flank) + phi2)

@@ -20,11 +20,15 @@ Rules, relative to the roller radius R:
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from .arrays import FloatArray
 from .design import Design
 from .envelope import FLANKS
 from .errors import DesignError
@@ -39,6 +43,7 @@ N_U, N_PHI = 15, 25     # grid rows along u, grid columns per band (fit < 1 um, 
 N_S = 5                 # grid rows across the ruled top face
 N_B = 33                # grid rows across the bottom profile (flank A to flank B)
 ROUND = 0.2             # x R: arc length over which the profile's kinks are rounded
+NECK_BELOW_BOTTOM = 0.1  # x R: the split worm's neck radius below the groove bottom
 
 
 @dataclass(frozen=True)
@@ -53,9 +58,9 @@ class Groove:
         offsets: Flank -> normal offset applied to it, mm (0 for an exact flank).
     """
 
-    phi1: tuple
-    flanks: tuple
-    offsets: dict
+    phi1: tuple[FloatArray, ...]
+    flanks: tuple[dict[str, Any], ...]
+    offsets: dict[str, float]
 
     def bottom_min_radius(self, z_range: tuple[float, float]) -> float:
         """Smallest distance of the groove bottom from the worm axis within ``z_range``, mm."""
@@ -68,7 +73,7 @@ class Groove:
         return best
 
 
-def _smooth_max(a, b, width):
+def _smooth_max(a: FloatArray, b: FloatArray, width: float) -> FloatArray:
     m = np.maximum(a, b)
     return m + width * np.log(np.exp((a - m) / width) + np.exp((b - m) / width))
 
@@ -114,7 +119,8 @@ def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
     return floor[None] + t * (top - floor)[None]
 
 
-def sample_groove(design: Design, offsets: dict, z_range: tuple[float, float]) -> Groove:
+def sample_groove(design: Design, offsets: Mapping[str, float],
+                  z_range: tuple[float, float]) -> Groove:
     """Sample the groove of start 0 over the wheel angles that touch ``z_range``.
 
     Args:
@@ -138,11 +144,12 @@ def sample_groove(design: Design, offsets: dict, z_range: tuple[float, float]) -
     bottom_all, aligned = bottom_profiles(env, rows[0], env.i21 * phi_all, N_B, offsets,
                                           ROUND * design.R, with_alignment=True)
     bottom_all = env.to_worm(bottom_all, phi_all[None, :], env.i21 * phi_all[None, :])
-    phis, bands = [], []
+    phis: list[FloatArray] = []
+    bands: list[dict[str, Any]] = []
     for k, phi1 in enumerate(cols):
         j0 = k * (N_PHI - 1)
         u = rows[:, j0:j0 + N_PHI]
-        grids = {}
+        grids: dict[str, Any] = {}
         for flank in FLANKS:
             pts = env.flank_points(u, phi1[None, :], flank)
             if offsets.get(flank, 0.0):
@@ -165,3 +172,36 @@ def cap_grid(a_col: np.ndarray, b_col: np.ndarray, bottom_col: np.ndarray) -> np
     return ruled + (1 - t) * (bottom_col[:, None] - ruled[:, :1])
 
 
+
+
+@functools.lru_cache(maxsize=16)
+def groove_bottom_min_radius(design: Design) -> float:
+    """Smallest radius of the sampled groove bottom inside the worm length, mm.
+
+    Over the grooves of every section (:meth:`Design.sections`, each with its flank offsets),
+    as the B-rep worm's grooves are sampled (:func:`sample_groove`). Cached per design.
+    """
+    half = design.worm_length / 2
+    return min(sample_groove(design, offsets, z_range).bottom_min_radius((-half, half))
+               for z_range, offsets in design.sections())
+
+
+def split_neck_radius(design: Design, bottom_min_radius: float | None = None) -> float:
+    """Radius of the neck that joins the two sections of a split worm across the gap, mm.
+
+    The neck is a cylinder ``NECK_BELOW_BOTTOM R`` below the groove bottom's smallest radius
+    inside the worm, so no groove of either section reaches it; the B-rep worm
+    (``cad/worm.py``) and the turned blank of the machining program
+    (:mod:`rollerworm.machining.blank`) both use it.
+
+    Args:
+        design: The drive (the rule is only used for ``layout = "split"``).
+        bottom_min_radius: The smallest groove-bottom radius (mm) when already known (the
+            sampled grooves of the B-rep worm); default :func:`groove_bottom_min_radius`.
+
+    Returns:
+        The neck radius, mm.
+    """
+    if bottom_min_radius is None:
+        bottom_min_radius = groove_bottom_min_radius(design)
+    return bottom_min_radius - NECK_BELOW_BOTTOM * design.R

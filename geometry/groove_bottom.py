@@ -19,19 +19,25 @@ while the chord exists, otherwise the half rim circle on which the sign rule hol
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Literal, cast, overload
+
 import numpy as np
 
+from .arrays import FloatArray, Floats
+from .choices import Flank
 from .envelope import Envelope
 
 _ARC_STEP = np.radians(0.25)  # angular step of the dense rim polyline, rad
 PIECE_SHARE = (0.18, 0.22, 0.2, 0.22, 0.18)  # share of the profile rows per piece (resample)
 
 
-def _wrap(t):
+def _wrap(t: Floats) -> FloatArray:
     return np.mod(t, 2 * np.pi)
 
 
-def _rim_signs(env: Envelope, u_end: float, phi2: float, t):
+def _rim_signs(env: Envelope, u_end: float, phi2: float,
+               t: FloatArray) -> tuple[FloatArray, FloatArray]:
     """(v . n_side, v . n_end) on rim angles ``t`` (right-hand model)."""
     side = -env.meshing_function(u_end, t, phi2)
     end = -(env.a * (1 - np.cos(phi2)) - env.R * np.cos(t + phi2))
@@ -47,7 +53,7 @@ def profile_polyline(env: Envelope, u_end: float, phi2: float,
     ends are rounded inside the disk (:func:`_round_kinks`).
     """
     R = env.R
-    th_a = float(_wrap(env.theta(u_end, phi2, "A")))
+    th_a = float(_wrap(env.theta(u_end, phi2, Flank.A)))
     th_b = float(_wrap(th_a + np.pi))
     d = env.a * (1 - np.cos(phi2))
     breaks = [(th_a, "A"), (th_b, "B")]
@@ -63,13 +69,15 @@ def profile_polyline(env: Envelope, u_end: float, phi2: float,
     side, end = _rim_signs(env, u_end, phi2, 0.5 * (angles + ends))
     on = side * end < 0
 
-    def arc(t0, t1):
+    def arc(t0: float, t1: float) -> FloatArray:
         m = max(2, int(np.ceil(abs(t1 - t0) / _ARC_STEP)) + 1)
         t = np.linspace(t0, t1, m)
         return np.stack([R * np.cos(t), R * np.sin(t)], -1)
 
     k = kinds.index("A")
-    pieces, at, came_from = [], k, None
+    pieces: list[FloatArray] = []
+    at = k
+    came_from: tuple[str, int | None] | None = None
     for _ in range(n + 1):
         # the boundary arc leaving break `at` that we did not arrive on
         fwd, back = at % n, (at - 1) % n
@@ -99,7 +107,8 @@ def profile_polyline(env: Envelope, u_end: float, phi2: float,
     return pts
 
 
-def _round_kinks(pts: np.ndarray, length: float, min_angle: float = np.radians(0.5)):
+def _round_kinks(pts: FloatArray, length: float,
+                 min_angle: float = np.radians(0.5)) -> tuple[FloatArray, FloatArray]:
     """Replace each corner of a polyline by a quadratic Bezier curve (G1), inside the corner.
 
     Returns ``(polyline, marks)``: the rounded polyline and the arc lengths along it of the
@@ -127,10 +136,10 @@ def _round_kinks(pts: np.ndarray, length: float, min_angle: float = np.radians(0
         before = (0.9 if k == 0 else 0.45) * (marks[k + 1] - marks[k])
         after = (0.9 if k == last else 0.45) * (marks[k + 2] - marks[k + 1])
         pieces.append((s[c] - min(length, before), s[c] + min(length, after), pts[c]))
-    res = [pts[0]]
+    res: list[FloatArray] = [pts[0]]
     cursor = 0.0
 
-    def interp(t):
+    def interp(t: FloatArray) -> FloatArray:
         return np.stack([np.interp(t, s, pts[:, j]) for j in range(pts.shape[1])], -1)
 
     at = []
@@ -147,15 +156,15 @@ def _round_kinks(pts: np.ndarray, length: float, min_angle: float = np.radians(0
         cursor = b
     inner = s[(s > cursor)]
     res += list(interp(inner))
-    res = np.array(res)
-    keep = np.ones(len(res), bool)
-    keep[1:] = np.linalg.norm(np.diff(res, axis=0), axis=1) > 1e-12
-    res = res[keep]
-    s_new = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(res, axis=0), axis=1))])
-    return res, s_new[np.cumsum(keep)[at] - 1]
+    rounded = np.array(res)
+    keep = np.ones(len(rounded), bool)
+    keep[1:] = np.linalg.norm(np.diff(rounded, axis=0), axis=1) > 1e-12
+    rounded = rounded[keep]
+    s_new = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(rounded, axis=0), axis=1))])
+    return rounded, s_new[np.cumsum(keep)[at] - 1]
 
 
-def resample(poly: np.ndarray, n: int, marks=None) -> np.ndarray:
+def resample(poly: FloatArray, n: int, marks: FloatArray | None = None) -> FloatArray:
     """``n`` points along a polyline (k, dim), ends kept.
 
     Without ``marks`` evenly spaced by arc length. With ``marks`` (arc lengths of the ends of
@@ -185,8 +194,21 @@ def piece_rows(n: int) -> list[int]:
     return [0] + [int(c) for c in np.round(np.cumsum(PIECE_SHARE) * (n - 1))]
 
 
-def bottom_profiles(env: Envelope, u_end, phi2, n: int, offsets: dict | None = None,
-                    round_length: float = 0.0, with_alignment: bool = False):
+@overload
+def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
+                    offsets: Mapping[str, float] | None = ..., round_length: float = ...,
+                    with_alignment: Literal[False] = ...) -> FloatArray: ...
+
+
+@overload
+def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
+                    offsets: Mapping[str, float] | None = ..., round_length: float = ..., *,
+                    with_alignment: Literal[True]) -> tuple[FloatArray, bool]: ...
+
+
+def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
+                    offsets: Mapping[str, float] | None = None, round_length: float = 0.0,
+                    with_alignment: bool = False) -> FloatArray | tuple[FloatArray, bool]:
     """Bottom profiles in the roller frame, one per wheel angle.
 
     Args:
@@ -211,10 +233,11 @@ def bottom_profiles(env: Envelope, u_end, phi2, n: int, offsets: dict | None = N
     offsets = offsets or {}
     out = np.empty((n, phi2.size, 3))
     w = np.linspace(0.0, 1.0, n)
-    polys, marks = [], []
-    for p2, ue in zip(phi2, u_end):
+    polys: list[FloatArray] = []
+    marks: list[FloatArray | None] = []
+    for p2, ue in zip(phi2, u_end, strict=True):
         poly = profile_polyline(env, float(ue), float(p2))
-        m = None
+        m: FloatArray | None = None
         if round_length > 0:
             poly, m = _round_kinks(poly, round_length)
             m = m if len(m) == 4 else None
@@ -227,10 +250,10 @@ def bottom_profiles(env: Envelope, u_end, phi2, n: int, offsets: dict | None = N
         for j in range(len(marks)):
             if marks[j] is None:
                 near = min(have, key=lambda i: abs(i - j))
-                marks[j] = marks[near] / length[near] * length[j]
-    for j, (p2, ue) in enumerate(zip(phi2, u_end)):
+                marks[j] = cast(FloatArray, marks[near]) / length[near] * length[j]
+    for j, (p2, ue) in enumerate(zip(phi2, u_end, strict=True)):
         xy = resample(polys[j], n, marks[j] if aligned else None)
-        for flank, weight in (("A", 1 - w), ("B", w)):
+        for flank, weight in ((Flank.A, 1 - w), (Flank.B, w)):
             off = offsets.get(flank, 0.0)
             if off:
                 th = env.theta(ue, p2, flank)

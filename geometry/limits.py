@@ -18,35 +18,46 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
+from .arrays import FloatArray, Floats
+from .choices import Layout
 from .design import Design, describe_value
 from .envelope import FLANKS, turned_about_axis
 from .errors import DesignError
-from .meshing import reach_angle, working_zone
+from .meshing import WorkingZone, reach_angle, working_zone
 
 _LENGTH_MARGIN = 0.5  # mm kept between a violation and the worm end face
 FOLD_MARGIN = 0.01  # x R: the groove keeps its flanks this far above the first-kind limit line
 END_MARGIN = 0.04  # x R: the groove is cut by a roller lengthened this far below its end u_min
 
 
+class ViolationKind(StrEnum):
+    """What a :class:`Violation` breaks: the first-kind limit line or the thread land."""
+
+    UNDERCUT = "undercut"
+    LAND = "land"
+
+
 @dataclass(frozen=True, order=True)
 class Violation:
-    """A place on the worm where a flank breaks a validity limit (ordered nearest the centre first).
+    """A place on the worm where a flank breaks a validity limit (nearest the centre first).
 
     Attributes:
         distance: Axial distance ``|z1|`` from the worm centre, mm.
         reason: What is wrong there, for the user.
-        kind: ``"undercut"`` (first-kind limit line) or ``"land"`` (thread too thin or cut through).
+        kind: ``"undercut"`` (first-kind limit line) or ``"land"`` (thread too thin or cut
+            through).
     """
 
     distance: float
     reason: str
-    kind: str
+    kind: ViolationKind
 
 
-def signed_regularity(design: Design, u, phi1, flank: str):
+def signed_regularity(design: Design, u: Floats, phi1: Floats, flank: str) -> FloatArray:
     """Normalised regularity ``s`` in [-1, 1], positive on the regular side of the limit line."""
     env = design.envelope
     r_u, r_p = env.flank_derivatives(u, phi1, flank)
@@ -59,7 +70,7 @@ def signed_regularity(design: Design, u, phi1, flank: str):
     return s * np.sign(ref)
 
 
-def limit_line(design: Design, phi2, flank: str, n_u: int = 2001):
+def limit_line(design: Design, phi2: Floats, flank: str, n_u: int = 2001) -> FloatArray:
     """First-kind limit line: the highest ``u`` (mm) at which the flank is singular, per ``phi2``.
 
     Args:
@@ -87,7 +98,7 @@ def limit_line(design: Design, phi2, flank: str, n_u: int = 2001):
     return out
 
 
-def second_kind_line(design: Design, phi2):
+def second_kind_line(design: Design, phi2: Floats) -> FloatArray:
     """Second-kind limit line ``Phi = 0, Phi_t = 0``: ``u = a i21 sin(phi2)`` (mm).
 
     From eq. (24) ``Phi_t`` vanishes on the contact line where ``sin(theta + phi2) = 0``;
@@ -97,18 +108,21 @@ def second_kind_line(design: Design, phi2):
 
 
 def second_kind_in_zone(design: Design) -> bool:
-    """Whether the second-kind limit line crosses the roller working length at any engaged angle."""
+    """Whether the second-kind limit line crosses the roller working length at an engaged angle."""
     zone = working_zone(design, n_phi2=241, n_u=21)
     rows = np.any(np.stack([zone.active[f].any(1) for f in FLANKS]), axis=0)
     u = second_kind_line(design, zone.phi2[rows])
     return bool(np.any((u >= design.u_min) & (u <= design.u_max)))
 
 
-def _undercut_points(design: Design, zone) -> list[tuple[float, float, float, str, float]]:
-    """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s)."""
-    bad = []
+def _undercut_points(design: Design,
+                     zone: WorkingZone) -> list[tuple[float, float, float, str, float]]:
+    """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s).
+    """
+    bad: list[tuple[float, float, float, str, float]] = []
     for flank in FLANKS:
-        reach = np.hypot(zone.points[flank][..., 0], zone.points[flank][..., 1]) <= design.tip_radius
+        reach = (np.hypot(zone.points[flank][..., 0], zone.points[flank][..., 1])
+                 <= design.tip_radius)
         s = signed_regularity(design, zone.u[None, :], zone.phi2[:, None] / design.i21, flank)
         idx = np.argwhere(reach & (s <= 0))
         for i, j in idx:
@@ -117,7 +131,7 @@ def _undercut_points(design: Design, zone) -> list[tuple[float, float, float, st
     return bad
 
 
-def undercut_margin(design: Design, zone=None) -> float:
+def undercut_margin(design: Design, zone: WorkingZone | None = None) -> float:
     """Smallest distance along ``u`` (mm) from the active working zone down to the limit line.
 
     Positive: the whole working zone is regular. Where the flank has no limit line at a wheel
@@ -135,7 +149,8 @@ def undercut_margin(design: Design, zone=None) -> float:
     return margin
 
 
-def tip_curves(design: Design, n_phi2: int = 1441, n_u: int = 801):
+def tip_curves(design: Design, n_phi2: int = 1441,
+               n_u: int = 801) -> dict[str, tuple[FloatArray, FloatArray]]:
     """Intersection of each flank with the tip cylinder, for the generating roller's sweep.
 
     Returns:
@@ -146,7 +161,7 @@ def tip_curves(design: Design, n_phi2: int = 1441, n_u: int = 801):
     reach = reach_angle(design)
     phi2 = np.linspace(-reach, reach, n_phi2)
     u = np.linspace(1e-3, design.u_max, n_u)
-    out = {}
+    out: dict[str, tuple[FloatArray, FloatArray]] = {}
     for flank in FLANKS:
         pts = env.flank_points(u[None, :], phi2[:, None] / env.i21, flank)
         rho = np.hypot(pts[..., 0], pts[..., 1])
@@ -169,7 +184,7 @@ def tip_curves(design: Design, n_phi2: int = 1441, n_u: int = 801):
     return out
 
 
-def tip_land_profile(design: Design):
+def tip_land_profile(design: Design) -> tuple[FloatArray, FloatArray]:
     """Axial thread land at the tip between neighbouring groove passes.
 
     It does not depend on the worm length, so the length rule and the summary share one
@@ -183,9 +198,9 @@ def tip_land_profile(design: Design):
 
 
 @functools.lru_cache(maxsize=16)
-def _tip_land_profile(design: Design):
+def _tip_land_profile(design: Design) -> tuple[FloatArray, FloatArray]:
     curves = tip_curves(design)
-    spans = []
+    spans: list[tuple[FloatArray, FloatArray]] = []
     for flank in FLANKS:
         psi, z = curves[flank]
         ok = ~np.isnan(psi)
@@ -197,7 +212,7 @@ def _tip_land_profile(design: Design):
         return np.array([]), np.array([])
     grid = np.linspace(lo_psi, hi_psi - period, 2000)
 
-    def groove(at):
+    def groove(at: FloatArray) -> tuple[FloatArray, FloatArray]:
         za = np.interp(at, *spans[0])
         zb = np.interp(at, *spans[1])
         return np.minimum(za, zb), np.maximum(za, zb)
@@ -206,7 +221,7 @@ def _tip_land_profile(design: Design):
     lo2, hi2 = groove(grid + period)
     land = np.maximum(lo2 - hi1, lo1 - hi2)
     z_mid = np.where(lo2 - hi1 >= lo1 - hi2, (lo2 + hi1) / 2, (lo1 + hi2) / 2)
-    if design.layout == "split":
+    if design.layout == Layout.SPLIT:
         land = land - design.params.flank_relief
     z_mid.flags.writeable = land.flags.writeable = False
     return z_mid, land
@@ -219,7 +234,7 @@ def min_tip_land(design: Design) -> float:
     return float(land[inside].min()) if inside.any() else math.inf
 
 
-def violations(design: Design):
+def violations(design: Design) -> tuple[list[Violation], WorkingZone]:
     """Every limit violation along the worm, ignoring its length, nearest the centre first.
 
     Returns:
@@ -230,20 +245,23 @@ def violations(design: Design):
     found = []
     for z, phi2, u, flank, _ in _undercut_points(design, zone):
         found.append(Violation(abs(z), f"flank {flank} is undercut at z1 = {z:.2f} mm "
-                              f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies below the "
-                              f"first-kind limit line)", "undercut"))
+                                       f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies "
+                                       f"below the first-kind limit line)",
+                               ViolationKind.UNDERCUT))
     found += _roller_end_undercut(design)
     found += _thread_cut_through(design, zone)
     z_mid, land = tip_land_profile(design)
-    for z, w in zip(z_mid[land < design.min_thread_land], land[land < design.min_thread_land]):
-        found.append(Violation(abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at z1 = {z:.2f} mm, "
-                                     f"below min_thread_land {design.min_thread_land:.3f} mm "
-                                     "(pointed thread)", "land"))
+    thin = land < design.min_thread_land
+    for z, w in zip(z_mid[thin], land[thin], strict=True):
+        found.append(Violation(abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at "
+                                              f"z1 = {z:.2f} mm, below min_thread_land "
+                                              f"{design.min_thread_land:.3f} mm (pointed thread)",
+                               ViolationKind.LAND))
     found.sort()
     return found, zone
 
 
-def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list:
+def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list[Violation]:
     """Places where the roller body below the working zone passes a first-kind limit line.
 
     Below the limit line a flank folds back: the true groove there is wider than the envelope
@@ -262,7 +280,7 @@ def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list:
     found = []
     for flank in FLANKS:
         floor = limit_line(design, phi2, flank, n_u=801) + FOLD_MARGIN * R
-        for p2, top in zip(phi2, floor):
+        for p2, top in zip(phi2, floor, strict=True):
             if not top > design.u_min:
                 continue
             u = np.linspace(design.u_min, min(top, design.u_max), 6)[:, None]
@@ -271,14 +289,16 @@ def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list:
             inside = np.hypot(pts[..., 0], pts[..., 1]) < design.tip_radius
             if inside.any():
                 z = float(np.abs(pts[..., 2][inside]).min())
-                found.append(Violation(z, f"flank {flank} is undercut up to u = {top:.2f} mm at phi2 = "
-                                 f"{math.degrees(p2):.1f} deg, above the roller end u_min = "
-                                 f"{design.u_min:.2f} mm, where the roller end is inside the "
-                                 f"blank at z1 = {z:.2f} mm (it would hit the worm)", "undercut"))
+                found.append(Violation(z, f"flank {flank} is undercut up to u = {top:.2f} mm at "
+                                          f"phi2 = {math.degrees(p2):.1f} deg, above the roller "
+                                          f"end u_min = {design.u_min:.2f} mm, where the roller "
+                                          f"end is inside the blank at z1 = {z:.2f} mm (it would "
+                                          f"hit the worm)", ViolationKind.UNDERCUT))
     return found
 
 
-def _thread_cut_through(design: Design, zone, n_phi2: int = 721, step: int = 4) -> list:
+def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721,
+                        step: int = 4) -> list[Violation]:
     """Flank points inside the blank that the roller of another pass reaches.
 
     Every roller position the wheel passes through (``|phi2| <= reach``, each worm start) is
@@ -297,7 +317,7 @@ def _thread_cut_through(design: Design, zone, n_phi2: int = 721, step: int = 4) 
     axis = env.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], (n_phi2, 3)), phi2 / env.i21,
                               phi2)
     u_lo = design.u_min - END_MARGIN * R
-    relief = design.params.flank_relief if design.layout == "split" else 0.0
+    relief = design.params.flank_relief if design.layout == Layout.SPLIT else 0.0
     own = np.pi / design.z2
     found = []
     for flank in FLANKS:
@@ -317,16 +337,18 @@ def _thread_cut_through(design: Design, zone, n_phi2: int = 721, step: int = 4) 
         inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
         for i, j in np.argwhere(inside & (gap < relief)):
             z = float(pts[i, j, 2])
-            found.append(Violation(abs(z), f"the roller of the neighbouring pass cuts flank {flank} at "
-                                  f"z1 = {z:.2f} mm (phi2 = {math.degrees(own_phi2[i]):.1f} deg, "
-                                  f"u = {zone.u[::step][j]:.2f} mm) by {relief - gap[i, j]:.3f} mm: "
-                                  "the thread is cut through below the tip", "land"))
+            found.append(Violation(abs(z), f"the roller of the neighbouring pass cuts flank "
+                                           f"{flank} at z1 = {z:.2f} mm (phi2 = "
+                                           f"{math.degrees(own_phi2[i]):.1f} deg, u = "
+                                           f"{zone.u[::step][j]:.2f} mm) by "
+                                           f"{relief - gap[i, j]:.3f} mm: the thread is cut "
+                                           "through below the tip", ViolationKind.LAND))
     return found
 
 
 def _culprit(design: Design, kind: str) -> str:
     p = design.params
-    if kind == "land":
+    if kind == ViolationKind.LAND:
         return "roller_radius"
     for key in ("roller_u_min", "worm_root_radius", "worm_reference_radius"):
         if key in p.explicit_keys:
@@ -334,7 +356,8 @@ def _culprit(design: Design, kind: str) -> str:
     return "throat_coefficient"
 
 
-def longest_valid_length(design: Design, found=None) -> float:
+def longest_valid_length(design: Design,
+                         found: tuple[list[Violation], WorkingZone] | None = None) -> float:
     """Worm length rule: longest symmetric worm with a regular zone and a thread land, mm.
 
     Args:
@@ -344,21 +367,22 @@ def longest_valid_length(design: Design, found=None) -> float:
     Raises:
         DesignError: Even a worm one axial pitch long would be undercut or pointed.
     """
-    found, zone = found or violations(design)
+    listed, zone = found or violations(design)
     z_reach = max(float(np.abs(zone.points[f][..., 2][
         np.hypot(zone.points[f][..., 0], zone.points[f][..., 1]) <= design.tip_radius]).max())
         for f in FLANKS)
     half = z_reach
-    if found:
-        half = min(half, found[0].distance - _LENGTH_MARGIN)
+    if listed:
+        half = min(half, listed[0].distance - _LENGTH_MARGIN)
     if 2 * half < design.axial_pitch:
-        name = _culprit(design, found[0].kind)
+        name = _culprit(design, listed[0].kind)
         raise DesignError(f"{name} {describe_value(design, name)} gives no usable worm: "
-                          f"{found[0].reason}", name)
+                          f"{listed[0].reason}", name)
     return 2 * half
 
 
-def check_working_zone(design: Design, found=None) -> None:
+def check_working_zone(design: Design,
+                       found: tuple[list[Violation], WorkingZone] | None = None) -> None:
     """Refuse a worm whose length reaches an undercut or pointed-thread zone.
 
     Args:
@@ -368,8 +392,8 @@ def check_working_zone(design: Design, found=None) -> None:
     Raises:
         DesignError: Naming ``worm_length`` (or the geometric culprit) with the reason.
     """
-    found, _ = found or violations(design)
-    inside = [f for f in found if f.distance <= design.worm_length / 2]
+    listed, _ = found or violations(design)
+    inside = [f for f in listed if f.distance <= design.worm_length / 2]
     if inside:
         first = inside[0]
         if "worm_length" in design.params.explicit_keys:

@@ -12,11 +12,13 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from .arrays import BoolArray, FloatArray, Floats
 from .design import Design
-from .envelope import FLANKS
+from .envelope import FLANKS, Envelope
 
 
 def reach_angle(design: Design) -> float:
@@ -25,7 +27,8 @@ def reach_angle(design: Design) -> float:
     return math.acos(max(-1.0, c))
 
 
-def active_mask(design: Design, points, flank: str, u=None):
+def active_mask(design: Design, points: FloatArray, flank: str,
+                u: Floats | None = None) -> BoolArray:
     """Boolean mask of contact points (..., 3) in the working zone of ``flank``.
 
     Args:
@@ -53,10 +56,10 @@ class WorkingZone:
         active: Flank -> mask (m, n) of points in the working zone.
     """
 
-    phi2: np.ndarray
-    u: np.ndarray
-    points: dict
-    active: dict
+    phi2: FloatArray
+    u: FloatArray
+    points: dict[str, FloatArray]
+    active: dict[str, BoolArray]
 
     @property
     def phi2_min(self) -> float:
@@ -78,7 +81,8 @@ def working_zone(design: Design, n_phi2: int = 721, n_u: int = 121) -> WorkingZo
     u = np.linspace(design.u_min, design.u_max, n_u)
     env = design.envelope
     uu, pp = np.meshgrid(u, phi2)
-    points, active = {}, {}
+    points: dict[str, FloatArray] = {}
+    active: dict[str, BoolArray] = {}
     for flank in FLANKS:
         pts = env.flank_points(uu, pp / env.i21, flank)
         points[flank] = pts
@@ -96,9 +100,9 @@ class MeshCount:
         by_flank: Flank -> {"min", "max"} rollers touching that flank.
     """
 
-    phi1: np.ndarray
+    phi1: FloatArray
     count: np.ndarray
-    by_flank: dict
+    by_flank: dict[str, dict[str, int]]
 
     @property
     def min(self) -> int:
@@ -109,7 +113,7 @@ class MeshCount:
         return int(self.count.max())
 
 
-def contact_lines(design: Design, phi1, n_u: int = 200):
+def contact_lines(design: Design, phi1: Floats, n_u: int = 200) -> dict[str, Any]:
     """Contact lines of every roller at worm angle(s) ``phi1``.
 
     Args:
@@ -127,20 +131,22 @@ def contact_lines(design: Design, phi1, n_u: int = 200):
     rollers = np.arange(design.z2)
     phi2 = env.wheel_angle(phi1[:, None], rollers[None, :], design.z2)
     u = np.linspace(design.u_min, design.u_max, n_u)
-    out = {"u": u, "phi2": phi2}
+    out: dict[str, Any] = {"u": u, "phi2": phi2}
     for flank in FLANKS:
         th, pts = _line(env, u, phi1[:, None, None], phi2[..., None], flank)
         out[flank] = {"points": pts, "theta": th, "active": active_mask(design, pts, flank)}
     return out
 
 
-def _line(env, u, phi1, phi2, flank: str):
-    """Contact angles and worm-frame points of contact lines: ``u`` (n,) against ``phi2`` (..., 1)."""
+def _line(env: Envelope, u: FloatArray, phi1: Floats, phi2: Floats,
+          flank: str) -> tuple[FloatArray, FloatArray]:
+    """Contact angles and worm-frame points of contact lines: ``u`` (n,) against ``phi2`` (..., 1).
+    """
     th = env.theta(u, phi2, flank)
     return th, env.to_worm(env.roller_point(th, np.broadcast_to(u, th.shape)), phi1, phi2)
 
 
-def rollers_in_mesh(design: Design, phi1, n_u: int = 200) -> np.ndarray:
+def rollers_in_mesh(design: Design, phi1: Floats, n_u: int = 200) -> BoolArray:
     """Boolean (k, Z2, 2): roller j touches flank A / B at worm angle ``phi1[k]``.
 
     A roller counts on a flank when at least two neighbouring samples of its contact line
@@ -170,7 +176,8 @@ def rollers_in_mesh_over_pitch(design: Design, samples: int = 360) -> MeshCount:
     phi1 = np.linspace(0.0, 2 * np.pi / design.z1, samples, endpoint=False)
     flags = rollers_in_mesh(design, phi1)
     count = flags.any(-1).sum(-1)
-    by_flank = {f: {"min": int(flags[..., i].sum(-1).min()), "max": int(flags[..., i].sum(-1).max())}
-                for i, f in enumerate(FLANKS)}
+    by_flank: dict[str, dict[str, int]] = {
+        f: {"min": int(flags[..., i].sum(-1).min()), "max": int(flags[..., i].sum(-1).max())}
+        for i, f in enumerate(FLANKS)}
     phi1.flags.writeable = count.flags.writeable = False  # shared by the cache
     return MeshCount(phi1, count, by_flank)

@@ -41,8 +41,9 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import Any, ClassVar, cast
 
+from .choices import BoreFeatureKind
 from .design import Design
 from .errors import DesignError
 from .limits import END_MARGIN
@@ -112,7 +113,7 @@ class BoreFeature:
 
     bore_diameter: float
     rule: str
-    kind: ClassVar[str] = "none"
+    kind: ClassVar[BoreFeatureKind] = BoreFeatureKind.NONE
 
     @property
     def outer_radius(self) -> float:
@@ -135,7 +136,7 @@ class Keyway(BoreFeature):
     depth: float
     length: float
     row: KeyRow | None
-    kind: ClassVar[str] = "keyway"
+    kind: ClassVar[BoreFeatureKind] = BoreFeatureKind.KEYWAY
 
     @property
     def bottom_radius(self) -> float:
@@ -157,7 +158,7 @@ class DoubleFlat(BoreFeature):
     """
 
     depth: float
-    kind: ClassVar[str] = "flat"
+    kind: ClassVar[BoreFeatureKind] = BoreFeatureKind.FLAT
 
     @property
     def across_flats(self) -> float:
@@ -178,7 +179,7 @@ class SetScrew(BoreFeature):
     size: float
     pitch: float
     tap_drill: float
-    kind: ClassVar[str] = "setscrew"
+    kind: ClassVar[BoreFeatureKind] = BoreFeatureKind.SETSCREW
 
     @property
     def thread(self) -> str:
@@ -216,12 +217,12 @@ def worm_feature(design: Design) -> BoreFeature | None:
     """
     p = design.params
     bore = p.worm_bore_diameter
-    if p.worm_bore_feature == "keyway":
+    if p.worm_bore_feature == BoreFeatureKind.KEYWAY:
         return _keyway(design, bore, "worm", design.worm_length)
-    if p.worm_bore_feature == "flat":
+    if p.worm_bore_feature == BoreFeatureKind.FLAT:
         depth, rule = _given(design, "worm_flat_depth", FLAT_DEPTH_SHARE * bore)
         return DoubleFlat(bore, f"{FLAT_DEPTH_SHARE:g} x bore" if rule else "override", depth)
-    if p.worm_bore_feature == "setscrew":
+    if p.worm_bore_feature == BoreFeatureKind.SETSCREW:
         if p.worm_setscrew_size is None:
             size = setscrew_size(bore)
             if size is None:
@@ -242,7 +243,7 @@ def worm_feature(design: Design) -> BoreFeature | None:
 
 def wheel_feature(design: Design) -> Keyway | None:
     """The wheel hub's bore feature (a keyway through disk and hub), unchecked."""
-    if design.params.wheel_bore_feature != "keyway":
+    if design.params.wheel_bore_feature != BoreFeatureKind.KEYWAY:
         return None
     w = WheelLayout.of(design)
     return _keyway(design, design.wheel_bore_diameter, "wheel", 2 * w.thickness)
@@ -263,19 +264,19 @@ def wheel_wall_radius(design: Design) -> float:
 
 
 # keys that size each feature, for the refusal of a size given to a feature not chosen
-FEATURE_KEYS = {
-    ("worm", "keyway"): ("worm_keyway_width", "worm_keyway_depth"),
-    ("worm", "flat"): ("worm_flat_depth",),
-    ("worm", "setscrew"): ("worm_setscrew_size",),
-    ("wheel", "keyway"): ("wheel_keyway_width", "wheel_keyway_depth"),
+FEATURE_KEYS: dict[tuple[str, BoreFeatureKind], tuple[str, ...]] = {
+    ("worm", BoreFeatureKind.KEYWAY): ("worm_keyway_width", "worm_keyway_depth"),
+    ("worm", BoreFeatureKind.FLAT): ("worm_flat_depth",),
+    ("worm", BoreFeatureKind.SETSCREW): ("worm_setscrew_size",),
+    ("wheel", BoreFeatureKind.KEYWAY): ("wheel_keyway_width", "wheel_keyway_depth"),
 }
 
 
-def summary(feature) -> dict:
+def summary(feature: BoreFeature | None) -> dict[str, Any]:
     """Plain dict of a resolved bore feature for ``info`` and ``report.json`` (mm)."""
     if feature is None:
-        return {"kind": "none"}
-    out = {"kind": feature.kind, "rule": feature.rule,
+        return {"kind": BoreFeatureKind.NONE}
+    out: dict[str, Any] = {"kind": feature.kind, "rule": feature.rule,
            "bore_diameter_mm": feature.bore_diameter}
     if isinstance(feature, Keyway):
         out.update(standard="DIN 6885-1 parallel key form A, hub keyway",
@@ -288,6 +289,7 @@ def summary(feature) -> dict:
     elif isinstance(feature, DoubleFlat):
         out.update(flat_depth_mm=feature.depth, across_flats_mm=feature.across_flats)
     else:
+        feature = cast(SetScrew, feature)
         out.update(thread=feature.thread, pitch_mm=feature.pitch,
                    tap_drill_diameter_mm=feature.tap_drill, axial_position_mm=0.0)
     return out

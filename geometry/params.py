@@ -11,17 +11,31 @@ from __future__ import annotations
 import dataclasses
 import math
 import tomllib
+from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
+from enum import StrEnum
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from .catalogue import NO_ROLLER, designations
+from .choices import BoreFeatureKind, Hand, Layout
 from .errors import DesignError
 
-def _p(default, kind, lo=None, hi=None, *, lo_open=False, unit="", doc="", choices=None):
-    """Field with validation metadata (kind: float, int or str)."""
+
+def _p(default: Any, kind: type, lo: float | None = None, hi: float | None = None, *,
+       lo_open: bool = False, unit: str = "", doc: str = "",
+       choices: Iterable[str] | None = None) -> Any:
+    """Field with validation metadata (kind: float, int or str).
+
+    ``choices`` (str fields) are the allowed values; members of a :class:`~enum.StrEnum` there
+    (or the enum class itself) make the validated value that enum's member.
+    """
+    allowed = None if choices is None else tuple(choices)
+    enum = type(allowed[0]) if allowed and isinstance(allowed[0], StrEnum) else None
+    allowed = None if allowed is None else tuple(str(c) for c in allowed)
     return field(default=default, metadata=dict(kind=kind, lo=lo, hi=hi, lo_open=lo_open,
-                                                unit=unit, doc=doc, choices=choices))
+                                                unit=unit, doc=doc, choices=allowed, enum=enum))
 
 
 @dataclass(frozen=True)
@@ -51,13 +65,14 @@ class DriveParams:
     tip_clearance: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
                                      doc="wheel face to worm tip, rule 0.15 R")
     roller_u_min: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
-                                    doc="roller free end along u, rule root radius + root_clearance")
+                                    doc="roller free end along u, rule root radius + "
+                                        "root_clearance")
     roller_u_max: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
                                     doc="wheel face along u, rule tip radius + tip_clearance")
     worm_length: float | None = _p(None, float, 0.0, 10000.0, lo_open=True, unit="mm",
                                    doc="worm length, centred on z1 = 0; rule: longest valid worm")
-    hand: str = _p("right", str, choices=("right", "left"), doc="thread hand")
-    layout: str = _p("single", str, choices=("single", "split"),
+    hand: Hand = _p(Hand.RIGHT, str, choices=Hand, doc="thread hand")
+    layout: Layout = _p(Layout.SINGLE, str, choices=Layout,
                      doc="single: both flanks enveloped; split: two sections, one flank each")
     split_gap: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
                                  doc="axial gap between the two sections of a split worm, rule R")
@@ -80,9 +95,11 @@ class DriveParams:
     pin_diameter: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
                                     doc="roller pin diameter, rule R")
     # bore features for mounting (rules and sources: rollerworm.geometry.mounting)
-    worm_bore_feature: str = _p("none", str, choices=("none", "keyway", "flat", "setscrew"),
-                                doc="worm bore feature: DIN 6885-1 keyway, double-D flat or "
-                                    "radial set screw hole; needs worm_bore_diameter")
+    worm_bore_feature: BoreFeatureKind = _p(BoreFeatureKind.NONE, str,
+                                            choices=BoreFeatureKind,
+                                            doc="worm bore feature: DIN 6885-1 keyway, double-D "
+                                                "flat or radial set screw hole; needs "
+                                                "worm_bore_diameter")
     worm_keyway_width: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
                                          doc="worm keyway width b, rule DIN 6885-1 from the bore")
     worm_keyway_depth: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
@@ -94,8 +111,11 @@ class DriveParams:
     worm_setscrew_size: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
                                           doc="set screw thread M D (ISO 261 coarse), rule "
                                               "largest D <= bore/2")
-    wheel_bore_feature: str = _p("none", str, choices=("none", "keyway"),
-                                 doc="wheel bore feature: DIN 6885-1 keyway through disk and hub")
+    wheel_bore_feature: BoreFeatureKind = _p(BoreFeatureKind.NONE, str,
+                                             choices=(BoreFeatureKind.NONE,
+                                                      BoreFeatureKind.KEYWAY),
+                                             doc="wheel bore feature: DIN 6885-1 keyway through "
+                                                 "disk and hub")
     wheel_keyway_width: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
                                           doc="wheel keyway width b, rule DIN 6885-1 from the bore")
     wheel_keyway_depth: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
@@ -132,7 +152,7 @@ class DriveParams:
         """All configuration keys, in declaration order."""
         return tuple(f.name for f in dataclasses.fields(cls))
 
-    def replace(self, **changes: Any) -> "DriveParams":
+    def replace(self, **changes: Any) -> DriveParams:
         """Return a copy with ``changes`` applied and validated."""
         merged = {k: getattr(self, k) for k in self.keys()}
         merged.update(changes)
@@ -160,7 +180,7 @@ def _check_value(name: str, value: Any) -> Any:
             value = str(value)  # a numeric designation read as TOML (roller=6200)
         if not isinstance(value, str) or value not in meta["choices"]:
             raise DesignError(f"{name} {value!r} is not one of {', '.join(meta['choices'])}", name)
-        return value
+        return value if meta["enum"] is None else meta["enum"](value)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise DesignError(f"{name} must be a number, got {type(value).__name__} {value!r}", name)
     lo, hi, unit = meta["lo"], meta["hi"], meta["unit"]
@@ -186,7 +206,8 @@ def _check_value(name: str, value: Any) -> Any:
     return value
 
 
-def params_from_mapping(values: Mapping[str, Any], explicit: set[str] | None = None) -> DriveParams:
+def params_from_mapping(values: Mapping[str, Any],
+                        explicit: AbstractSet[str] | None = None) -> DriveParams:
     """Validate a flat mapping of configuration keys into :class:`DriveParams`.
 
     Args:

@@ -58,15 +58,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
+from .arrays import BoolArray, FloatArray, Floats
+from .choices import Flank, RollerSpin
 from .design import Design
 from .envelope import FLANKS, Envelope
 from .errors import DesignError
 from .meshing import contact_lines
 
-ROLLER_SPINS = ("fixed", "rolling")
+ROLLER_SPINS: tuple[str, ...] = tuple(spin.value for spin in RollerSpin)
+"""The values of :class:`~rollerworm.geometry.choices.RollerSpin`, plain strings (CLI choices)."""
 
 QUANTITIES = ("induced_curvature", "lubrication_angle", "entrainment_velocity",
               "sliding_velocity")
@@ -83,11 +87,11 @@ _H = 1e-3  # step of the 4th-order central differences (mm in u, rad in p)
 _STENCIL = ((-2.0, 1.0 / 12.0), (-1.0, -8.0 / 12.0), (1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0))
 
 
-def _dot(a, b):
+def _dot(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.einsum("...i,...i->...", a, b)
 
 
-def _unit(v):
+def _unit(v: FloatArray) -> FloatArray:
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
@@ -107,33 +111,38 @@ class ContactFrame:
         roller_curvature: Normal curvature of the roller along ``q``, 1/mm (signed, ``n``).
     """
 
-    n: np.ndarray
-    t: np.ndarray
-    q: np.ndarray
-    e_theta: np.ndarray
-    r_u: np.ndarray
-    r_p: np.ndarray
-    v: np.ndarray
-    worm_curvature: np.ndarray
-    roller_curvature: np.ndarray
+    n: FloatArray
+    t: FloatArray
+    q: FloatArray
+    e_theta: FloatArray
+    r_u: FloatArray
+    r_p: FloatArray
+    v: FloatArray
+    worm_curvature: FloatArray
+    roller_curvature: FloatArray
 
     @property
-    def induced_curvature(self) -> np.ndarray:
+    def induced_curvature(self) -> FloatArray:
         """Signed induced normal curvature ``II_worm(q) - II_roller(q)``, 1/mm."""
         return self.worm_curvature - self.roller_curvature
 
 
-def _second_derivatives(env: Envelope, u, p, flank: str):
-    """``(r_uu, r_up, r_pp)`` of the flank by 4th-order differences of the analytic ``r_u, r_p``."""
+def _second_derivatives(env: Envelope, u: FloatArray, p: FloatArray,
+                        flank: str) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """``(r_uu, r_up, r_pp)`` of the flank by 4th-order differences of the analytic ``r_u, r_p``.
+    """
     r_uu = sum(w * env.flank_derivatives(u + k * _H, p, flank)[0] for k, w in _STENCIL) / _H
     d_p = [(w, env.flank_derivatives(u, p + k * _H, flank)) for k, w in _STENCIL]
     r_up = sum(w * d[0] for w, d in d_p) / _H
     r_pp = sum(w * d[1] for w, d in d_p) / _H
-    return r_uu, r_up, r_pp
+    return cast(FloatArray, r_uu), cast(FloatArray, r_up), cast(FloatArray, r_pp)
 
 
-def _normal_curvature(r_u, r_p, second, n, d):
-    """Normal curvature (1/mm, sign of ``n``) of a parametric surface in tangent direction ``d``."""
+def _normal_curvature(r_u: FloatArray, r_p: FloatArray,
+                      second: tuple[FloatArray, FloatArray, FloatArray], n: FloatArray,
+                      d: FloatArray) -> FloatArray:
+    """Normal curvature (1/mm, sign of ``n``) of a parametric surface in tangent direction ``d``.
+    """
     e, f, g = _dot(r_u, r_u), _dot(r_u, r_p), _dot(r_p, r_p)
     bu, bp = _dot(d, r_u), _dot(d, r_p)
     det = e * g - f * f
@@ -144,7 +153,7 @@ def _normal_curvature(r_u, r_p, second, n, d):
             / (e * a * a + 2 * f * a * b + g * b * b))
 
 
-def contact_frame(env: Envelope, u, phi2, flank: str) -> ContactFrame:
+def contact_frame(env: Envelope, u: Floats, phi2: Floats, flank: str) -> ContactFrame:
     """Local frame, velocities and normal curvatures at contact points.
 
     Args:
@@ -171,7 +180,7 @@ def contact_frame(env: Envelope, u, phi2, flank: str) -> ContactFrame:
     return ContactFrame(n, t, q, e_theta, r_u, r_p, v, k_worm, k_roller)
 
 
-def rolling_spin(env: Envelope, u_mid, phi2, flank: str):
+def rolling_spin(env: Envelope, u_mid: Floats, phi2: Floats, flank: str) -> FloatArray:
     """Roller spin (rad/s relative to the wheel, about ``+z0``) that rolls at ``u_mid``.
 
     The spin cancels the circumferential component of the sliding velocity at the contact
@@ -190,7 +199,8 @@ def rolling_spin(env: Envelope, u_mid, phi2, flank: str):
     return -_dot(f.v, f.e_theta) / env.R
 
 
-def point_quantities(env: Envelope, u, phi2, flank: str, spin=0.0) -> dict:
+def point_quantities(env: Envelope, u: Floats, phi2: Floats, flank: str,
+                     spin: Floats = 0.0) -> dict[str, FloatArray]:
     """Meshing quantities at contact points.
 
     Args:
@@ -234,14 +244,14 @@ class ContactLineMetrics:
 
     pair: int
     roller: int
-    flank: str
+    flank: Flank
     phi1: float
     phi2: float
     spin: float
-    u: np.ndarray
-    theta: np.ndarray
-    points: np.ndarray
-    values: dict
+    u: FloatArray
+    theta: FloatArray
+    points: FloatArray
+    values: dict[str, FloatArray]
 
     def mean(self, name: str) -> float:
         """Arc-length weighted mean of quantity ``name`` over the active contact line."""
@@ -264,7 +274,7 @@ class MeshAnalysis:
     """
 
     phi1: float
-    roller_spin: str
+    roller_spin: RollerSpin
     n_pairs: int
     lines: tuple[ContactLineMetrics, ...]
 
@@ -285,7 +295,7 @@ def pair_label(pair: int, n_pairs: int) -> str:
     return f"pair {pair}"
 
 
-def _segments_ok(active):
+def _segments_ok(active: BoolArray) -> BoolArray:
     """Rows with at least two neighbouring active samples (a contact line of positive length)."""
     return np.any(active[..., 1:] & active[..., :-1], axis=-1)
 
@@ -311,7 +321,7 @@ def check_analysis_inputs(phi1: float, roller_spin: str) -> None:
                           f"{', '.join(ROLLER_SPINS)}", "roller_spin")
 
 
-def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = "fixed",
+def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = RollerSpin.FIXED,
                  n_u: int = 200) -> MeshAnalysis:
     """Quantities along the contact line of every roller in mesh at worm angle ``phi1``.
 
@@ -345,7 +355,7 @@ def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = "fixed",
                 continue
             act = lines[flank]["active"][0, j]
             spin = 0.0
-            if roller_spin == "rolling":
+            if roller_spin == RollerSpin.ROLLING:
                 spin = float(rolling_spin(env, 0.5 * (u[act].min() + u[act].max()), phi2[j],
                                           flank))
             values = point_quantities(env, u[act], phi2[j], flank, spin)
@@ -353,4 +363,4 @@ def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = "fixed",
                 pair=pair, roller=int(j), flank=flank, phi1=float(phi1), phi2=float(phi2[j]),
                 spin=spin, u=u[act], theta=lines[flank]["theta"][0, j][act],
                 points=lines[flank]["points"][0, j][act], values=values))
-    return MeshAnalysis(float(phi1), roller_spin, len(rollers), tuple(out))
+    return MeshAnalysis(float(phi1), RollerSpin(roller_spin), len(rollers), tuple(out))

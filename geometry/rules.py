@@ -26,6 +26,7 @@ from __future__ import annotations
 import dataclasses
 
 from . import catalogue, limits, meshing, mounting
+from .choices import BoreFeatureKind, Layout, hand_sign
 from .design import Design, describe_value
 from .errors import DesignError
 from .params import DriveParams
@@ -36,11 +37,11 @@ def _rule(params: DriveParams, name: str, value: float) -> float:
     return value if given is None else given
 
 
-def _fail(design: "Design", name: str, message: str) -> None:
+def _fail(design: Design, name: str, message: str) -> None:
     raise DesignError(f"{name} {describe_value(design, name)} {message}", name)
 
 
-def as_design(params_or_design) -> Design:
+def as_design(params_or_design: DriveParams | Design) -> Design:
     """``params_or_design`` itself if it is a :class:`Design`, else the resolved ``DriveParams``.
 
     Raises:
@@ -83,7 +84,7 @@ def resolve(params: DriveParams) -> Design:
         params=p, a=a, z1=p.worm_starts, z2=p.roller_count, R=R, reference_radius=r1,
         tip_radius=tip, root_radius=root,
         u_min=_rule(p, "roller_u_min", u_min), u_max=_rule(p, "roller_u_max", u_max),
-        worm_length=p.worm_length or 0.0, hand=1 if p.hand == "right" else -1, layout=p.layout,
+        worm_length=p.worm_length or 0.0, hand=hand_sign(p.hand), layout=p.layout,
         split_gap=_rule(p, "split_gap", R), min_thread_land=_rule(p, "min_thread_land", 0.1 * R),
         min_roller_gap=_rule(p, "min_roller_gap", 0.2 * R),
         wheel_thickness=_rule(p, "wheel_thickness", 1.5 * R),
@@ -104,7 +105,7 @@ def resolve(params: DriveParams) -> Design:
                 f"worm_length {design.worm_length:g} mm is longer than the rollers reach "
                 f"({longest:.1f} mm): the ends carry plain blank",))
     section = (design.worm_length - design.split_gap) / 2
-    if design.layout == "split" and section < design.axial_pitch:
+    if design.layout == Layout.SPLIT and section < design.axial_pitch:
         _fail(design, "split_gap", f"leaves split sections of {section:.2f} mm on a "
                               f"{design.worm_length:.2f} mm worm: each section needs at least "
                               f"one axial pitch ({design.axial_pitch:.2f} mm)")
@@ -148,7 +149,10 @@ def _check_contact(design: Design) -> Design:
 def _check_proportions(d: Design) -> None:
     """Checks that need no sampling of the flank."""
     p = d.params
-    which = lambda key, alt: key if key in p.explicit_keys else alt  # noqa: E731
+
+    def which(key: str, alt: str) -> str:
+        return key if key in p.explicit_keys else alt
+
     if d.z1 >= d.z2:
         _fail(d, "worm_starts", f"must be smaller than roller_count {d.z2}")
     if d.R >= d.a / 2:
@@ -161,8 +165,9 @@ def _check_proportions(d: Design) -> None:
                        f"{d.min_roller_gap:.2f} mm <= pitch")
     land = d.axial_pitch - 2 * d.R
     if land < d.min_thread_land:
-        _fail(d, "roller_radius", f"with roller_count {d.z2} leaves no thread land: pitch {d.axial_pitch:.2f} mm needs 2R + land = "
-              f"{2 * d.R:.2f} + {d.min_thread_land:.2f} mm < pitch")
+        _fail(d, "roller_radius", f"with roller_count {d.z2} leaves no thread land: pitch "
+                                  f"{d.axial_pitch:.2f} mm needs 2R + land = "
+                                  f"{2 * d.R:.2f} + {d.min_thread_land:.2f} mm < pitch")
     if not d.root_radius < d.reference_radius < d.tip_radius:
         name = which("worm_root_radius", which("worm_tip_radius", "worm_reference_radius"))
         raise DesignError(
@@ -183,7 +188,8 @@ def _check_proportions(d: Design) -> None:
     inside = 1 - mounting.MIN_WALL_SHARE
     if p.worm_bore_diameter / 2 > inside * d.root_radius:
         _fail(d, "worm_bore_diameter", f"leaves too thin a wall: bore radius must be <= "
-                                       f"{inside:g} x root radius ({inside * d.root_radius:.2f} mm)")
+                                       f"{inside:g} x root radius "
+                                       f"({inside * d.root_radius:.2f} mm)")
     inner = d.a - d.R - d.pin_diameter
     if d.wheel_bore_diameter / 2 >= inner:
         _fail(d, "wheel_bore_diameter", f"cuts into the roller circle: needs bore radius < "
@@ -210,12 +216,15 @@ def _check_mounting(d: Design) -> None:
             stray = [k for k in keys if owner == part and kind != needs and k in p.explicit_keys
                      and getattr(p, k) is not None]
             if stray:
-                raise DesignError(f"{stray[0]} is set but {part}_bore_feature is {kind!r}, not "
-                                  f"{needs!r}", stray[0])
-        if kind != "none" and bore <= 0:
-            raise DesignError(f"{part}_bore_feature {kind!r} needs a bore: "
+                raise DesignError(f"{stray[0]} is set but {part}_bore_feature is '{kind}', not "
+                                  f"'{needs}'", stray[0])
+        if kind != BoreFeatureKind.NONE and bore <= 0:
+            raise DesignError(f"{part}_bore_feature '{kind}' needs a bore: "
                               f"{part}_bore_diameter is {bore:g} mm", f"{part}_bore_feature")
-    which = lambda key, alt: key if key in p.explicit_keys else alt  # noqa: E731
+
+    def which(key: str, alt: str) -> str:
+        return key if key in p.explicit_keys else alt
+
     for part, f, under, what in (
             ("worm", mounting.worm_feature(d), mounting.worm_wall_radius(d),
              "the worm's root radius or groove bottom"),
@@ -246,7 +255,7 @@ def _check_mounting(d: Design) -> None:
                 _fail(d, name, f"gives a {f.thread} set screw whose tap drill {f.tap_drill:g} mm "
                                f"is not smaller than the bore ({f.bore_diameter:g} mm)")
             room, room_name = min((d.R, "roller radius"), (d.split_gap, "split gap")) \
-                if d.layout == "split" else (d.R, "roller radius")
+                if d.layout == Layout.SPLIT else (d.R, "roller radius")
             if f.tap_drill >= room:
                 _fail(d, name, f"gives a {f.thread} set screw whose tap drill {f.tap_drill:g} mm "
                                f"is not narrower than the {room_name} {room:.4g} mm: the hole "

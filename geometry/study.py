@@ -11,20 +11,21 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from typing import Callable, Sequence
 
-from .rules import resolve
+from .choices import Flank, RollerSpin
 from .errors import DesignError
 from .params import DriveParams
 from .performance import QUANTITIES, analyze_mesh, check_analysis_inputs, pair_label
+from .rules import resolve
 
 PAPER_PARAMETERS = ("roller_radius", "throat_coefficient", "centre_distance", "roller_count")
 """Keys the paper studies (sections 3.2-3.5); any other numeric key may be swept too."""
 
 
-def numeric_keys() -> dict:
+def numeric_keys() -> dict[str, type]:
     """Design keys a study can vary: name -> ``int`` or ``float``."""
     return {f.name: f.metadata["kind"] for f in dataclasses.fields(DriveParams)
             if f.metadata["kind"] in (int, float)}
@@ -44,9 +45,9 @@ class PairMean:
 
     pair: int
     label: str
-    flank: str
+    flank: Flank
     phi2: float
-    means: dict
+    means: dict[str, float]
 
 
 @dataclass(frozen=True)
@@ -81,12 +82,12 @@ class StudyResult:
 
     param: str
     phi1: float
-    roller_spin: str
+    roller_spin: RollerSpin
     points: tuple[StudyPoint, ...]
 
 
-def evaluate_point(params: DriveParams, name: str, value, phi1: float = 0.0,
-                   roller_spin: str = "fixed") -> StudyPoint:
+def evaluate_point(params: DriveParams, name: str, value: float, phi1: float = 0.0,
+                   roller_spin: str = RollerSpin.FIXED) -> StudyPoint:
     """Resolve the design with ``name = value`` and average each pair's quantities.
 
     Args:
@@ -110,12 +111,12 @@ def evaluate_point(params: DriveParams, name: str, value, phi1: float = 0.0,
     return StudyPoint(value, True, "", analysis.n_pairs, pairs)
 
 
-def _evaluate(job):
+def _evaluate(job: tuple[DriveParams, str, float, float, str]) -> StudyPoint:
     return evaluate_point(*job)
 
 
-def run_study(params: DriveParams, name: str, values: Sequence, phi1: float = 0.0,
-              roller_spin: str = "fixed", workers: int | None = None,
+def run_study(params: DriveParams, name: str, values: Sequence[float], phi1: float = 0.0,
+              roller_spin: str = RollerSpin.FIXED, workers: int | None = None,
               progress: Callable[[], None] | None = None) -> StudyResult:
     """Evaluate every value of a parameter study.
 
@@ -161,4 +162,4 @@ def run_study(params: DriveParams, name: str, values: Sequence, phi1: float = 0.
                 results.append(point)
                 if progress:
                     progress()
-    return StudyResult(name, float(phi1), roller_spin, tuple(results))
+    return StudyResult(name, float(phi1), RollerSpin(roller_spin), tuple(results))

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from . import catalogue, limits, meshing, mounting
+from .choices import Layout
 from .design import Design
 
 
-def describe(design: Design) -> dict:
+def describe(design: Design) -> dict[str, Any]:
     """Plain summary used by ``info`` and ``report.json`` (angles in degrees, lengths in mm)."""
     zone = meshing.working_zone(design)
     count = meshing.rollers_in_mesh_over_pitch(design)
@@ -26,7 +28,7 @@ def describe(design: Design) -> dict:
         "worm_root_radius_mm": design.root_radius,
         "roller_working_length_mm": [design.u_min, design.u_max],
         "worm_length_mm": design.worm_length,
-        "split_gap_mm": design.split_gap if design.layout == "split" else None,
+        "split_gap_mm": design.split_gap if design.layout == Layout.SPLIT else None,
         "axial_pitch_mm": design.axial_pitch,
         "roller_pitch_mm": design.roller_chord_pitch,
         "wheel_working_angle_deg": [math.degrees(zone.phi2_min), math.degrees(zone.phi2_max)],

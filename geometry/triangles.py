@@ -8,9 +8,12 @@ outwards. "Mesh" in this project always means triangles; gear meshing is
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
+
+Ints = NDArray[np.int64]
 
 
-def unique_rows(rows: np.ndarray):
+def unique_rows(rows: np.ndarray) -> tuple[np.ndarray, Ints, Ints]:
     """Distinct rows of a 2-D array in lexicographic order, as ``np.unique(rows, axis=0)``.
 
     Same values, order, inverse and first indices as ``np.unique(rows, axis=0,
@@ -67,7 +70,8 @@ def mesh_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:
     return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
 
 
-def _separated_float32(vertices: np.ndarray):
+def _separated_float32(
+        vertices: np.ndarray) -> tuple[NDArray[np.float32], NDArray[np.float32], Ints]:
     """float32 vertices, coincident ones moved apart: (points (n, 3), unique (n, 3), inverse (n,)),
     ``unique`` the points in lexicographic order and ``unique[inverse] == points``."""
     points = np.asarray(vertices).astype(np.float32)
@@ -99,7 +103,8 @@ def float32_triangles(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray
     return _separated_float32(vertices)[0][np.asarray(triangles)]
 
 
-def float32_welded(vertices: np.ndarray, triangles: np.ndarray):
+def float32_welded(vertices: np.ndarray,
+                   triangles: np.ndarray) -> tuple[NDArray[np.float32], Ints]:
     """The mesh as an STL reader reads back its :func:`float32_triangles` file, welded.
 
     The triangles equal those of ``welded(float32_triangles(vertices, triangles))``, found on
@@ -113,8 +118,9 @@ def float32_welded(vertices: np.ndarray, triangles: np.ndarray):
     return unique, inverse[np.asarray(triangles)]
 
 
-def welded(corners: np.ndarray):
-    """Vertices and triangles of (m, 3, 3) corners joined by equal coordinates, as an STL reader does."""
+def welded(corners: np.ndarray) -> tuple[np.ndarray, Ints]:
+    """Vertices and triangles of (m, 3, 3) corners joined by equal coordinates (an STL reader).
+    """
     vertices, inverse, _ = unique_rows(corners.reshape(-1, 3))
     return vertices, inverse.reshape(-1, 3)
 

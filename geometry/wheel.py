@@ -49,7 +49,7 @@ class WheelLayout:
     hub_radius: float
 
     @classmethod
-    def of(cls, design: Design) -> "WheelLayout":
+    def of(cls, design: Design) -> WheelLayout:
         """The wheel of ``design``."""
         bore = design.wheel_bore_diameter / 2
         return cls(a=design.a, R=design.R, z2=design.z2, u_min=design.u_min, u_max=design.u_max,

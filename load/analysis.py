@@ -13,19 +13,29 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..geometry import catalogue
 from ..geometry.design import Design
-from ..geometry.errors import DesignError
+from ..geometry.envelope import FLANKS
+from ..geometry.numbers import Range
 from ..geometry.performance import check_analysis_inputs
+from ..geometry.units import ARCSEC
 from ..geometry.wheel import roller_number
 from . import efficiency, ehl, hertz
 from .compliance import PalmgrenLine
 from .life import RatingLife, rating_life
 from .sharing import Sharing, solve_sharing
 from .slices import LineSlices, line_slices
+from ..geometry.choices import Flank, RollerSpin
+
+if TYPE_CHECKING:
+    from ..contact.errors import AssemblyErrors, ErrorsArgument
+
+FloatArray = NDArray[np.float64]
 
 EDGES = ("roller end", "wheel face", "worm tip")
 """Ends of a contact line that are edges of a body (a worm end is only the section's end)."""
@@ -121,38 +131,71 @@ class LoadResult:
     backlash_arcsec: tuple[float, ...] | None = None
 
 
-def check_load_inputs(torque_nm, speed_rpm, roller_spin: str = "fixed", steps: int = 24,
-                      slices: int = 40) -> None:
-    """Validate the operating point of a load analysis.
+LOAD_RANGES: dict[str, Range] = {
+    "torque_nm": Range(0.0, 1e7, lo_open=True, unit="N m"),
+    "speed_rpm": Range(0.0, 1e5, lo_open=True, unit="1/min"),
+    "steps": Range(2, 3600),
+    "slices": Range(2, 10000),
+}
+"""Allowed values of :func:`load_analysis`'s arguments (``steps`` and ``slices`` are counts,
+truncated to integers); :func:`load_inputs` checks against it, for the library and for the
+``load`` command's ``--torque``, ``--speed``, ``--steps`` and ``--slices``."""
+
+
+@dataclass(frozen=True)
+class LoadInputs:
+    """The checked operating point of a load analysis (:func:`load_inputs`)."""
+
+    torque_nm: float
+    speed_rpm: float
+    roller_spin: str
+    steps: int
+    slices: int
+
+
+def load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerSpin.FIXED, steps: Any = 24,
+                slices: Any = 40) -> LoadInputs:
+    """Check the operating point of a load analysis against :data:`LOAD_RANGES`.
+
+    Numbers or their text (the command line passes its options as typed).
+
+    Returns:
+        The checked values, floats and integer counts.
 
     Raises:
-        DesignError: Naming ``torque`` (must be > 0 and finite, at most 1e7 N m), ``speed``
-            (> 0, at most 1e5 1/min), ``roller_spin``, ``steps`` or ``slices``.
+        ArgumentError: Naming ``torque_nm`` (> 0, at most 1e7 N m), ``speed_rpm`` (> 0, at most
+            1e5 1/min), ``steps`` or ``slices``, with the value and the range.
+        DesignError: Naming ``roller_spin`` (not ``fixed`` or ``rolling``).
     """
-    for name, value, hi, unit in (("torque", torque_nm, 1e7, "N m"),
-                                  ("speed", speed_rpm, 1e5, "1/min")):
-        try:
-            x = float(value)
-        except (TypeError, ValueError):
-            raise DesignError(f"{name} {value!r} is not a number", name) from None
-        if not math.isfinite(x) or x <= 0 or x > hi:
-            raise DesignError(f"{name} {value!r} {unit} is out of range (0, {hi:g}]", name)
+    torque = LOAD_RANGES["torque_nm"].check(torque_nm, "torque_nm")
+    speed = LOAD_RANGES["speed_rpm"].check(speed_rpm, "speed_rpm")
     check_analysis_inputs(0.0, roller_spin)
-    if not 2 <= int(steps) <= 3600:
-        raise DesignError(f"steps {steps!r} is out of range [2, 3600]", "steps")
-    if not 2 <= int(slices) <= 10000:
-        raise DesignError(f"slices {slices!r} is out of range [2, 10000]", "slices")
+    return LoadInputs(torque, speed, roller_spin,
+                      int(LOAD_RANGES["steps"].check(steps, "steps")),
+                      int(LOAD_RANGES["slices"].check(slices, "slices")))
 
 
-def _gaps(design: Design, errors, lines, phi1: float, backlash: float):
+def check_load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerSpin.FIXED,
+                      steps: Any = 24, slices: Any = 40) -> None:
+    """Validate the operating point of a load analysis: :func:`load_inputs` without its answer.
+
+    Raises:
+        ArgumentError, DesignError: As :func:`load_inputs`.
+    """
+    load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
+
+
+def _gaps(design: Design, errors: AssemblyErrors | None, lines: tuple[LineSlices, ...],
+          phi1: float, backlash: float) -> list[FloatArray] | None:
     """Initial normal gaps of every line under assembly errors (``None``: the nominal drive).
 
     :func:`rollerworm.contact.tca.contact_gaps` gives, per flank, the gap along each roller's
     contact line with the wheel turned to that flank's first contact (0 there, >= 0
     elsewhere), sampled along ``u``; its samples inside the roller body are interpolated onto
-    the slice nodes (flat beyond them). The common wheel angle of :mod:`.sharing` is measured from flank B's first
-    contact, so flank A's gaps grow by the backlash ``te_A - te_B`` (rad, negative for an
-    overlap) times the node's arm ``|h|``: a negative backlash preloads both flanks.
+    the slice nodes (flat beyond them). The common wheel angle of :mod:`.sharing` is measured
+    from flank B's first contact, so flank A's gaps grow by the backlash ``te_A - te_B`` (rad,
+    negative for an overlap) times the node's arm ``|h|``: a negative backlash preloads both
+    flanks.
     Rollers the contact analysis does not list get no load (infinite gap).
     """
     if errors is None:
@@ -161,8 +204,8 @@ def _gaps(design: Design, errors, lines, phi1: float, backlash: float):
     from ..geometry.wheel import roller_number
 
     found = {f: {j: (u, g) for j, u, g in contact_gaps(design, errors, phi1, f, n_u=81)}
-             for f in ("A", "B")}
-    out = []
+             for f in FLANKS}
+    out: list[FloatArray] = []
     for line in lines:
         hit = found[line.flank].get(roller_number(design, line.roller))
         if hit is None:
@@ -178,14 +221,18 @@ def _gaps(design: Design, errors, lines, phi1: float, backlash: float):
             g = np.interp(line.u, u[inner][order], gap[inner][order])
         else:
             g = np.full(line.u.shape, float(gap.min()))
-        if line.flank == "A":
+        if line.flank == Flank.A:
             g = g + backlash * np.abs(line.arm)
         out.append(g)
     return out
 
 
-def _extreme(design: Design, steps, values, pick):
-    best = None
+def _extreme(design: Design, steps: tuple[StepLoad, ...],
+             values: list[tuple[FloatArray, ...]],
+             pick: Callable[[FloatArray], Any]) -> Extreme:
+    """Where ``values`` (per step, per line, per node) is extreme (``pick``: argmax or argmin)
+    over the loaded nodes of the cycle."""
+    best: Extreme | None = None
     for st, per_line in zip(steps, values):
         for line, v, q in zip(st.lines, per_line, st.sharing.line_loads):
             mask = q > 0
@@ -196,12 +243,14 @@ def _extreme(design: Design, steps, values, pick):
                 best = Extreme(float(v[k]), math.degrees(st.phi1), line.pair,
                                roller_number(design, line.roller), line.flank,
                                float(line.u[k]))
+    if best is None:
+        raise ValueError("no loaded slice over the cycle")
     return best
 
 
-def load_analysis(design: Design, torque_nm: float, speed_rpm: float, errors=None,
-                  roller_spin: str = "fixed", steps: int = 24, slices: int = 40,
-                  progress=None) -> LoadResult:
+def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
+                  errors: ErrorsArgument = None, roller_spin: str = RollerSpin.FIXED, steps: int = 24,
+                  slices: int = 40, progress: Callable[[], object] | None = None) -> LoadResult:
     """Load sharing, Hertz pressure, film, efficiency and roller life over a mesh cycle.
 
     Args:
@@ -219,8 +268,9 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float, errors=Non
         The :class:`LoadResult`.
 
     Raises:
-        DesignError: A bad operating point (naming ``torque``, ``speed`` ...), or no roller
-            that can carry the torque.
+        ArgumentError: A bad operating point (:func:`load_inputs`: naming ``torque_nm``,
+            ``speed_rpm``, ``steps``, ``slices``) or bad ``errors``.
+        DesignError: A bad ``roller_spin``, or no roller that can carry the torque.
     """
     check_load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
     p = design.params
@@ -233,14 +283,18 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float, errors=Non
     eta0 = p.lubricant_viscosity * 1e-6          # N s / mm^2
     alpha = p.lubricant_pressure_viscosity * 1e-3  # mm^2 / N
     pitch = 2 * math.pi / design.z1
-    errors, backlash = _errors(design, errors, int(steps))
+    applied, backlash = _errors(design, errors, int(steps))
     out = []
     for k in range(int(steps)):
         phi1 = pitch * k / int(steps)
         lines = line_slices(design, phi1, int(slices) + 1, roller_spin)
-        gaps = _gaps(design, errors, lines, phi1, None if errors is None else backlash[k])
+        gaps = _gaps(design, applied, lines, phi1,
+                     0.0 if backlash is None else float(backlash[k]))
         share = solve_sharing(lines, torque, law, gaps)
-        pres, half, film, lam = [], [], [], []
+        pres: list[FloatArray] = []
+        half: list[FloatArray] = []
+        film: list[FloatArray] = []
+        lam: list[FloatArray] = []
         for line, q in zip(lines, share.line_loads):
             pres.append(hertz.max_pressure(q, line.curvature, e_star))
             half.append(hertz.half_width(q, line.curvature, e_star))
@@ -266,40 +320,45 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float, errors=Non
     eta_wheel = efficiency.wheel_driving(p_out, sum(s.friction_power[1] for s in steps_t))
     friction_w = sum(s.friction_power[0] for s in steps_t) / len(steps_t) * omega1 * 1e-3
     life = _life(design, steps_t, roller_spin, speed_rpm, pitch / int(steps))
-    result = dict(torque_nm=float(torque_nm), speed_rpm=float(speed_rpm), roller_spin=roller_spin,
-                  steps=steps_t, hertz_pressure_max_mpa=pmax.value, pressure_max=pmax,
-                  film_thickness_min_um=hmin.value * 1e3, film_min=hmin,
-                  film_parameter_min=lmin.value, efficiency_worm_driving=eta_worm,
-                  efficiency_wheel_driving=eta_wheel, friction_power_w=friction_w, life=life,
-                  omega1=omega1, e_star=e_star,
-                  errors=None if errors is None else errors.as_dict(),
-                  backlash_arcsec=None if errors is None else tuple(
-                      float(math.degrees(b) * 3600) for b in backlash))
+    result: dict[str, Any] = dict(
+        torque_nm=float(torque_nm), speed_rpm=float(speed_rpm), roller_spin=roller_spin,
+        steps=steps_t, hertz_pressure_max_mpa=pmax.value, pressure_max=pmax,
+        film_thickness_min_um=hmin.value * 1e3, film_min=hmin,
+        film_parameter_min=lmin.value, efficiency_worm_driving=eta_worm,
+        efficiency_wheel_driving=eta_wheel, friction_power_w=friction_w, life=life,
+        omega1=omega1, e_star=e_star,
+        errors=None if applied is None else applied.as_dict(),
+        backlash_arcsec=None if backlash is None else tuple(
+            float(math.degrees(b) * 3600) for b in backlash))
     return LoadResult(warnings=_warnings(design, result), **result)
 
 
-def _errors(design: Design, errors, steps: int):
+def _errors(design: Design, errors: ErrorsArgument,
+            steps: int) -> tuple[AssemblyErrors | None, FloatArray | None]:
     """Validated assembly errors (``None`` if all zero) and the backlash per step, rad."""
     if errors is None:
         return None, None
     from ..contact.errors import errors_from_mapping
-    from ..contact.placement import ARCSEC
     from ..contact.tca import tca
 
-    errors = errors_from_mapping(errors)
-    if errors.is_zero:
+    checked = errors_from_mapping(errors)
+    if checked.is_zero:
         return None, None
-    result = tca(design, errors, steps=steps, find_shift=False)
-    return errors, result.backlash_arcsec[:steps] * ARCSEC
+    result = tca(design, checked, steps=steps, find_shift=False)
+    return checked, result.backlash_arcsec[:steps] * ARCSEC
 
 
-def _life(design: Design, steps, roller_spin: str, speed_rpm: float, step: float):
+def _life(design: Design, steps: tuple[StepLoad, ...], roller_spin: str, speed_rpm: float,
+          step: float) -> RatingLife | None:
+    """Rating life of the catalogue roller from the loads of the cycle (``None``: none)."""
     part = catalogue.lookup(design.params.roller)
-    if part is None or roller_spin != "rolling":
+    if part is None or roller_spin != RollerSpin.ROLLING:
         return None
-    radial, axial, spin = [], [], []
+    radial: list[float] = []
+    axial: list[float] = []
+    spin: list[float] = []
     for st in steps:
-        by_roller = {}
+        by_roller: dict[int, list[Any]] = {}
         for line, f in zip(st.lines, st.sharing.line_loads):
             vec = np.sum((f * line.weights)[:, None] * line.normal, axis=0)
             entry = by_roller.setdefault(line.roller, [np.zeros(3), line, 0.0])
@@ -315,9 +374,10 @@ def _life(design: Design, steps, roller_spin: str, speed_rpm: float, step: float
     return rating_life(part, radial, axial, spin, step, speed_rpm * design.i21)
 
 
-def _warnings(design: Design, r: dict) -> tuple[str, ...]:
+def _warnings(design: Design, r: dict[str, Any]) -> tuple[str, ...]:
+    """The warnings of a load result's figures ``r``."""
     p = design.params
-    out = []
+    out: list[str] = []
     pm = r["pressure_max"]
     if r["hertz_pressure_max_mpa"] > p.allowable_contact_pressure:
         out.append(f"Hertz pressure {pm.value:.0f} MPa exceeds allowable_contact_pressure "
@@ -328,7 +388,7 @@ def _warnings(design: Design, r: dict) -> tuple[str, ...]:
                    f"peaks ({p.worm_roughness:g} and {p.roller_roughness:g} um Rq) break through "
                    f"the {r['film_thickness_min_um']:.3f} um film (boundary lubrication); raise "
                    "the viscosity or the speed, or finish the flanks finer")
-    edges = {}
+    edges: dict[str, float] = {}
     for st in r["steps"]:
         for line, q, pres in zip(st.lines, st.sharing.line_loads, st.pressure):
             for end, k in ((line.ends[0], 0), (line.ends[1], -1)):
@@ -339,7 +399,7 @@ def _warnings(design: Design, r: dict) -> tuple[str, ...]:
             f"the {end} (up to {value:.0f} MPa there)" for end, value in sorted(edges.items()))
             + "; the line-contact pressure at an edge is a lower bound (crown or chamfer it)")
     preload = [(float(f), st, line) for st in r["steps"]
-               for line, f in zip(st.lines, st.sharing.forces) if line.flank == "A" and f > 0]
+               for line, f in zip(st.lines, st.sharing.forces) if line.flank == Flank.A and f > 0]
     if preload:
         f, st, line = max(preload, key=lambda x: x[0])
         out.append(f"both flanks carry load: the assembly overlaps by up to "
@@ -351,7 +411,7 @@ def _warnings(design: Design, r: dict) -> tuple[str, ...]:
         out.append(f"wheel-driving efficiency {r['efficiency_wheel_driving']:.2f} <= 0: the "
                    "friction exceeds the wheel's power at this torque, so the wheel cannot drive "
                    "the worm (self-locking, or a preload's friction at light load)")
-    if catalogue.lookup(p.roller) is not None and r["roller_spin"] != "rolling":
+    if catalogue.lookup(p.roller) is not None and r["roller_spin"] != RollerSpin.ROLLING:
         out.append(f"roller {p.roller} is a rolling bearing: its rating life needs "
                    "--roller-spin rolling")
     return tuple(out)

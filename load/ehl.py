@@ -20,11 +20,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.arrays import FloatArray, Floats
+
 COEFFICIENT = 2.65
 EXPONENTS = {"U": 0.70, "G": 0.54, "W": -0.13}
 
 
-def dimensionless_groups(line_load, curvature, e_star, viscosity, alpha, speed):
+def dimensionless_groups(line_load: Floats, curvature: Floats, e_star: float, viscosity: float,
+                         alpha: float, speed: Floats) -> tuple[FloatArray, float, FloatArray]:
     """Dowson-Higginson's ``(U, G, W)`` (dimensionless).
 
     Args:
@@ -41,7 +44,8 @@ def dimensionless_groups(line_load, curvature, e_star, viscosity, alpha, speed):
             np.asarray(line_load, float) / (e_red * r))
 
 
-def min_film_thickness(line_load, curvature, e_star, viscosity, alpha, speed):
+def min_film_thickness(line_load: Floats, curvature: Floats, e_star: float, viscosity: float,
+                       alpha: float, speed: Floats) -> FloatArray:
     """Minimum film thickness ``h_min`` of the line contact, mm (arguments as
     :func:`dimensionless_groups`); 0 where the entrainment speed is 0."""
     u, g, w = dimensionless_groups(line_load, curvature, e_star, viscosity, alpha, speed)
@@ -50,7 +54,7 @@ def min_film_thickness(line_load, curvature, e_star, viscosity, alpha, speed):
     return np.where(np.asarray(speed) > 0, h, 0.0) / np.asarray(curvature, float)
 
 
-def film_parameter(film, roughness_1, roughness_2):
+def film_parameter(film: Floats, roughness_1: float, roughness_2: float) -> FloatArray:
     """``Lambda = h_min / sqrt(Rq1^2 + Rq2^2)`` (film and roughness in the same unit)."""
     composite = np.hypot(roughness_1, roughness_2)
     return np.asarray(film, float) / composite if composite > 0 else np.full_like(film, np.inf)

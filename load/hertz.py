@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.arrays import FloatArray, Floats
 
-def effective_modulus(e1, nu1, e2, nu2):
+
+def effective_modulus(e1: float, nu1: float, e2: float, nu2: float) -> float:
     """Contact modulus ``E*`` of two materials, MPa: ``1/E* = sum (1 - nu^2) / E``.
 
     Args:
@@ -26,7 +28,7 @@ def effective_modulus(e1, nu1, e2, nu2):
     return 1.0 / ((1.0 - nu1 * nu1) / e1 + (1.0 - nu2 * nu2) / e2)
 
 
-def half_width(line_load, curvature, e_star):
+def half_width(line_load: Floats, curvature: Floats, e_star: float) -> FloatArray:
     """Hertz half-width ``b`` of a line contact, mm.
 
     Args:
@@ -37,6 +39,6 @@ def half_width(line_load, curvature, e_star):
     return np.sqrt(4.0 * np.asarray(line_load, float) / (np.pi * e_star * np.asarray(curvature)))
 
 
-def max_pressure(line_load, curvature, e_star):
+def max_pressure(line_load: Floats, curvature: Floats, e_star: float) -> FloatArray:
     """Hertz maximum pressure ``p0`` of a line contact, MPa (arguments as :func:`half_width`)."""
     return np.sqrt(np.asarray(line_load, float) * e_star * np.asarray(curvature) / np.pi)

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry.arrays import ArrayLike
 from ..geometry.catalogue import CatalogueRoller
 
 
@@ -51,7 +52,8 @@ class RatingLife:
     l10_hours: float
 
 
-def rating_life(part: CatalogueRoller, radial, axial, spin, step: float,
+def rating_life(part: CatalogueRoller, radial: ArrayLike, axial: ArrayLike, spin: ArrayLike,
+                step: float,
                 wheel_rpm: float) -> RatingLife:
     """The rating life of ``part`` from its samples over one pass through the mesh.
 

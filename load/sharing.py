@@ -20,10 +20,12 @@ round-off.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..geometry.arrays import ArrayLike, FloatArray
 from ..geometry.errors import DesignError
 from .compliance import PalmgrenLine
 from .slices import LineSlices
@@ -45,19 +47,20 @@ class Sharing:
     """
 
     lag: float
-    line_loads: tuple[np.ndarray, ...]
-    forces: np.ndarray
-    arms: tuple[np.ndarray, ...]
+    line_loads: tuple[FloatArray, ...]
+    forces: FloatArray
+    arms: tuple[FloatArray, ...]
     moment: float
 
     @property
-    def shares(self) -> np.ndarray:
+    def shares(self) -> FloatArray:
         """Each line's share of the total normal force (0 where nothing is loaded)."""
         total = self.forces.sum()
         return self.forces / total if total > 0 else np.zeros_like(self.forces)
 
 
-def effective_arms(lines: tuple[LineSlices, ...], friction: float = 0.0, direction: int = 1):
+def effective_arms(lines: tuple[LineSlices, ...], friction: float = 0.0,
+                   direction: int = 1) -> tuple[FloatArray, ...]:
     """Per line the arm ``a = -(h + d mu t . w)`` of its nodes, mm/rad (``t`` unit sliding)."""
     out = []
     for line in lines:
@@ -69,7 +72,8 @@ def effective_arms(lines: tuple[LineSlices, ...], friction: float = 0.0, directi
 
 
 def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLine,
-                  gaps=None, friction: float = 0.0, direction: int = 1) -> Sharing:
+                  gaps: Sequence[ArrayLike | None] | None = None, friction: float = 0.0,
+                  direction: int = 1) -> Sharing:
     """The common elastic wheel angle and the load of every slice, balancing ``torque``.
 
     Args:
@@ -87,13 +91,13 @@ def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLin
         DesignError: No contact line can carry the torque.
     """
     arms = effective_arms(lines, friction, direction)
-    gaps = [np.zeros_like(line.arm) if gaps is None or gaps[k] is None else np.asarray(gaps[k])
-            for k, line in enumerate(lines)]
+    initial = [np.zeros_like(line.arm) if gaps is None or gaps[k] is None else np.asarray(gaps[k])
+               for k, line in enumerate(lines)]
     lengths = [line.length for line in lines]
 
-    def moment(s):
+    def moment(s: float) -> tuple[float, float]:
         total, slope = 0.0, 0.0
-        for line, a, g, length in zip(lines, arms, gaps, lengths):
+        for line, a, g, length in zip(lines, arms, initial, lengths, strict=True):
             delta = -line.arm * s - g
             total += float(np.sum(law.line_load(delta, length) * a * line.weights))
             slope += float(np.sum(law.stiffness(delta, length) * -line.arm * a * line.weights))
@@ -129,7 +133,9 @@ def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLin
         if hi - lo <= 1e-16 * max(1.0, abs(s)):
             break
     loads = tuple(law.line_load(-line.arm * s - g, length)
-                  for line, g, length in zip(lines, gaps, lengths))
-    forces = np.array([float(np.sum(q * line.weights)) for q, line in zip(loads, lines)])
-    achieved = sum(float(np.sum(q * a * line.weights)) for q, a, line in zip(loads, arms, lines))
+                  for line, g, length in zip(lines, initial, lengths, strict=True))
+    forces = np.array([float(np.sum(q * line.weights))
+                       for q, line in zip(loads, lines, strict=True)])
+    achieved = sum(float(np.sum(q * a * line.weights))
+                   for q, a, line in zip(loads, arms, lines, strict=True))
     return Sharing(float(s), loads, forces, arms, achieved)

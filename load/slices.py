@@ -17,9 +17,12 @@ All vectors are in the worm frame of the generating roller (``p = phi2 / i21``),
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numpy as np
 
+from ..geometry.arrays import ArrayLike, FloatArray, Floats
+from ..geometry.choices import Flank, RollerSpin
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS, Envelope
 from ..geometry.meshing import active_mask, contact_lines
@@ -27,6 +30,15 @@ from ..geometry.performance import contact_frame, point_quantities, rolling_spin
 
 _COARSE = 161      # grid along u that brackets the ends of the active part
 _BISECTIONS = 48   # halvings of the bracket: far below round-off of the working length
+
+
+class LineEnd(StrEnum):
+    """What bounds an active contact line at one end (:attr:`LineSlices.ends`)."""
+
+    ROLLER_END = "roller end"
+    WHEEL_FACE = "wheel face"
+    WORM_TIP = "worm tip"
+    WORM_END = "worm end"
 
 
 @dataclass(frozen=True)
@@ -57,21 +69,21 @@ class LineSlices:
 
     pair: int
     roller: int
-    flank: str
+    flank: Flank
     phi1: float
     phi2: float
     spin: float
-    u: np.ndarray
-    weights: np.ndarray
-    arm: np.ndarray
-    normal: np.ndarray
-    points: np.ndarray
-    wheel_motion: np.ndarray
-    sliding: np.ndarray
-    roller_axis: np.ndarray
-    curvature: np.ndarray
-    entrainment: np.ndarray
-    ends: tuple[str, str]
+    u: FloatArray
+    weights: FloatArray
+    arm: FloatArray
+    normal: FloatArray
+    points: FloatArray
+    wheel_motion: FloatArray
+    sliding: FloatArray
+    roller_axis: FloatArray
+    curvature: FloatArray
+    entrainment: FloatArray
+    ends: tuple[LineEnd, LineEnd]
 
     @property
     def length(self) -> float:
@@ -79,7 +91,7 @@ class LineSlices:
         return float(self.weights.sum())
 
 
-def wheel_motion(env: Envelope, p0, phi1, phi2):
+def wheel_motion(env: Envelope, p0: ArrayLike, phi1: Floats, phi2: Floats) -> FloatArray:
     """``d r1 / d phi2`` of roller points ``p0`` (S0) at fixed worm angle, mm/rad (eq. 22)."""
     p0 = np.asarray(p0, dtype=float)
     x0, y0 = p0[..., 0], p0[..., 1]
@@ -89,17 +101,18 @@ def wheel_motion(env: Envelope, p0, phi1, phi2):
     return np.stack([dxn * c1, dxn * s1, env.hand * dzn], axis=-1)
 
 
-def _end_reason(design: Design, point, u, flank: str) -> str:
+def _end_reason(design: Design, point: FloatArray, u: float, flank: str) -> LineEnd:
     """Why the point just outside an end of the active part is outside the working zone."""
     if u <= design.u_min + 1e-9:
-        return "roller end"
+        return LineEnd.ROLLER_END
     if u >= design.u_max - 1e-9:
-        return "wheel face"
+        return LineEnd.WHEEL_FACE
     rho = float(np.hypot(point[0], point[1]))
-    return "worm tip" if rho > design.tip_radius else "worm end"
+    return LineEnd.WORM_TIP if rho > design.tip_radius else LineEnd.WORM_END
 
 
-def _refine(design: Design, env: Envelope, inside, outside, phi1, phi2, flank):
+def _refine(design: Design, env: Envelope, inside: FloatArray, outside: FloatArray,
+            phi1: float, phi2: FloatArray, flank: str) -> tuple[FloatArray, FloatArray]:
     """Bisect between active ``inside`` and inactive ``outside`` u values (arrays)."""
     inside, outside = inside.copy(), outside.copy()
     for _ in range(_BISECTIONS):
@@ -110,7 +123,8 @@ def _refine(design: Design, env: Envelope, inside, outside, phi1, phi2, flank):
     return inside, outside
 
 
-def line_slices(design: Design, phi1: float, n: int = 41, roller_spin: str = "fixed"):
+def line_slices(design: Design, phi1: float, n: int = 41,
+                roller_spin: str = RollerSpin.FIXED) -> tuple[LineSlices, ...]:
     """Every active contact line at worm angle ``phi1``, sampled at ``n`` nodes.
 
     Args:
@@ -128,10 +142,10 @@ def line_slices(design: Design, phi1: float, n: int = 41, roller_spin: str = "fi
     u, phi2 = coarse["u"], coarse["phi2"][0]
     act = {f: coarse[f]["active"][0] for f in FLANKS}
     in_mesh = {f: np.any(act[f][:, 1:] & act[f][:, :-1], axis=-1) for f in FLANKS}
-    rollers = np.nonzero(in_mesh["A"] | in_mesh["B"])[0]
+    rollers = np.nonzero(in_mesh[Flank.A] | in_mesh[Flank.B])[0]
     rollers = rollers[np.argsort(phi2[rollers])]
     pair_of = {int(j): k for k, j in enumerate(rollers, start=1)}
-    out = []
+    out: list[LineSlices] = []
     for flank in FLANKS:
         js = [int(j) for j in rollers if in_mesh[flank][j]]
         if not js:
@@ -153,7 +167,7 @@ def line_slices(design: Design, phi1: float, n: int = 41, roller_spin: str = "fi
         pp = ph[:, None]
         frame = contact_frame(env, uu, pp, flank)
         spins = np.zeros(len(js))
-        if roller_spin == "rolling":
+        if roller_spin == RollerSpin.ROLLING:
             spins = rolling_spin(env, 0.5 * (lo + hi), ph, flank)
         values = point_quantities(env, uu, pp, flank, spins[:, None])
         p = pp / env.i21

@@ -25,10 +25,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.arrays import ArrayLike, FloatArray, Floats
 from ..geometry.design import Design
 
 
-def cutter_axis(design: Design, phi2):
+def cutter_axis(design: Design, phi2: Floats) -> tuple[FloatArray, FloatArray]:
     """Machine ``(X, Y)`` of the cutter axis for the generating roller at wheel angle ``phi2``.
 
     Args:
@@ -43,12 +44,12 @@ def cutter_axis(design: Design, phi2):
     return design.hand * design.a * np.sin(phi2), design.a * (1.0 - np.cos(phi2))
 
 
-def blank_angle_deg(phi1, start: int, z1: int):
+def blank_angle_deg(phi1: Floats, start: int, z1: int) -> FloatArray:
     """Machine A (deg) that puts the blank at worm angle ``phi1`` (rad) for worm start ``start``."""
     return -np.degrees(np.asarray(phi1, dtype=float) + 2 * np.pi * start / z1)
 
 
-def worm_to_machine(points, a_deg):
+def worm_to_machine(points: ArrayLike, a_deg: Floats) -> FloatArray:
     """Machine coordinates (..., 3) of worm-frame points (S1, mm) with the blank at ``a_deg``.
 
     ``a_deg`` broadcasts against ``points[..., 0]``.
@@ -61,7 +62,7 @@ def worm_to_machine(points, a_deg):
     return np.stack([np.broadcast_to(points[..., 2], xn.shape), xn, yn], axis=-1)
 
 
-def machine_to_worm(points, a_deg):
+def machine_to_worm(points: ArrayLike, a_deg: Floats) -> FloatArray:
     """Worm-frame points (S1, mm) of machine coordinates (..., 3) with the blank at ``a_deg``."""
     points = np.asarray(points, dtype=float)
     a = np.radians(a_deg)

@@ -26,9 +26,12 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import Literal, overload
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from ..geometry.arrays import FloatArray, Floats, IntArray
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.groove import groove_phi2_range, u_rows
@@ -50,7 +53,7 @@ def sagitta(design: Design, step: float) -> float:
     return design.a * (1.0 - math.cos(design.i21 * step / 2.0))
 
 
-def groove_floor(design: Design, phi2):
+def groove_floor(design: Design, phi2: Floats) -> FloatArray:
     """Roller coordinate of the groove bottom at wheel angle(s) ``phi2`` (rad), mm.
 
     The floor of the B-rep worm's groove (:mod:`rollerworm.geometry.groove`): ``u_min - 0.04 R``,
@@ -62,7 +65,7 @@ def groove_floor(design: Design, phi2):
 
 
 @functools.lru_cache(maxsize=16)
-def _floor_table(design: Design):
+def _floor_table(design: Design) -> tuple[FloatArray, FloatArray]:
     """Wheel angles and floor values whose linear interpolation is within
     :data:`FLOOR_TABLE_TOL` of the floor at every interval's midpoint (bisection refinement;
     the floor is constant over most of the groove, so few values are needed)."""
@@ -83,7 +86,7 @@ def _floor_table(design: Design):
     return x, y
 
 
-def _inside(nodes, k: int):
+def _inside(nodes: FloatArray, k: int) -> tuple[IntArray, FloatArray]:
     """(segment index, t) of ``k`` samples strictly inside every segment of ``nodes``."""
     t = np.linspace(0.0, 1.0, k + 2)[1:-1]
     seg = np.repeat(np.arange(len(nodes) - 1), k)
@@ -108,7 +111,17 @@ def path_nodes(design: Design, phi1_lo: float, phi1_hi: float, tolerance: float)
     return nodes
 
 
-def floor_error(design: Design, nodes, per_segment: bool = False):
+@overload
+def floor_error(design: Design, nodes: ArrayLike,
+                per_segment: Literal[False] = ...) -> float: ...
+
+
+@overload
+def floor_error(design: Design, nodes: ArrayLike, per_segment: Literal[True]) -> FloatArray: ...
+
+
+def floor_error(design: Design, nodes: ArrayLike,
+                per_segment: bool = False) -> float | FloatArray:
     """Largest deviation (mm) of the linearly interpolated Z from the groove floor between nodes."""
     nodes = np.asarray(nodes, dtype=float)
     i21 = design.i21
@@ -124,7 +137,7 @@ def floor_error(design: Design, nodes, per_segment: bool = False):
     return float(err.max())
 
 
-def sampled_flank_error(design: Design, nodes, samples: int = ERROR_SAMPLES,
+def sampled_flank_error(design: Design, nodes: ArrayLike, samples: int = ERROR_SAMPLES,
                         n_u: int = ERROR_U) -> float:
     """Largest flank error (mm) between program points, measured, not bounded.
 

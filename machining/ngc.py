@@ -10,13 +10,16 @@ rapid retract and indexing between passes and starts, program end. Coordinates a
 
 from __future__ import annotations
 
-from .toolpath import Toolpath
+from collections.abc import Sequence
+from typing import cast
+
+from .toolpath import MoveKind, Position, Toolpath
 
 DIGITS = 4  # decimals of coordinates
 
 
-def _xyza(position) -> str:
-    x, y, z, a = position
+def _xyza(position: Position | None) -> str:
+    x, y, z, a = cast(Position, position)
     return f"X{x:.{DIGITS}f} Y{y:.{DIGITS}f} Z{z:.{DIGITS}f} A{a:.{DIGITS}f}"
 
 
@@ -25,7 +28,7 @@ def _comment(text: str) -> str:
     return "(" + text.replace("(", "[").replace(")", "]") + ")"
 
 
-def program_text(toolpath: Toolpath, header: list[str] = ()) -> str:
+def program_text(toolpath: Toolpath, header: Sequence[str] = ()) -> str:
     """The whole program.
 
     Args:
@@ -36,7 +39,8 @@ def program_text(toolpath: Toolpath, header: list[str] = ()) -> str:
         The program, ``%``-delimited, one block per line.
     """
     tp, o = toolpath, toolpath.options
-    lines = ["%", _comment("rollerworm machine: end-face roller enveloping worm, generating method")]
+    lines = ["%",
+             _comment("rollerworm machine: end-face roller enveloping worm, generating method")]
     lines += [_comment(h) for h in header]
     lines += [_comment("X = worm axis z_n, Y = x_n, Z = y_n (worm axis to the cutter end face), "
                        "A = blank angle deg, positive right-handed about +X"),
@@ -49,13 +53,13 @@ def program_text(toolpath: Toolpath, header: list[str] = ()) -> str:
     for m in tp.moves():
         if m.note:
             lines.append(_comment(m.note))
-        if m.kind == "tool":
+        if m.kind == MoveKind.TOOL:
             if feed_mode is not None:
                 lines += ["M9", "M5", f"G0 Z{tp.safe_z:.{DIGITS}f}"]
             lines += [f"T{m.tool} M6", f"G43 H{m.tool}", spindle, "M8",
                       f"G0 Z{tp.safe_z:.{DIGITS}f}"]
             feed_mode = feed_mode or "G94"
-        elif m.kind == "rapid":
+        elif m.kind == MoveKind.RAPID:
             lines.append("G0 " + _xyza(m.position))
         else:
             if feed_mode != "G93":

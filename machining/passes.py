@@ -14,19 +14,24 @@ pass starts and ends in the air):
   cut by the finishing cutter shifted along the worm axis by ``delta`` towards that flank's
   material. A shift moves the flank along its normal by ``delta |n_z|``; ``delta`` is
   ``(flank_relief + tolerance) / min |n_z|`` over the passive flank, so every point is relieved
-  by at least ``flank_relief`` after the interpolation error. The shifted groove lies inside the exact one on the working side, so the
-  working flank is not touched. Each relief pass stops (or starts) where the passive flank's
-  contact line crosses the middle of the gap, ``z = 0``: the section's passive flank is done
-  and the other section's working flank, ``gap / 2`` away, is not reached.
+  by at least ``flank_relief`` after the interpolation error. The shifted groove lies inside the
+  exact one on the working side, so the working flank is not touched. Each relief pass stops
+  (or starts) where the passive flank's contact line crosses the middle of the gap, ``z = 0``:
+  the section's passive flank is done and the other section's working flank, ``gap / 2`` away,
+  is not reached.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
+from typing import cast
 
 import numpy as np
 
+from ..geometry.arrays import FloatArray, Floats
+from ..geometry.choices import Layout
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
 from ..geometry.groove import groove_phi2_range
@@ -35,6 +40,14 @@ from .interpolation import groove_floor, path_nodes
 from .options import CuttingOptions
 
 SAFE_HEIGHT = 5.0  # mm above the tip radius for rapid moves
+
+
+class PassKind(StrEnum):
+    """What a :class:`Pass` cuts."""
+
+    ROUGHING = "roughing"
+    FINISHING = "finishing"
+    RELIEF = "relief"
 
 
 @dataclass(frozen=True)
@@ -51,11 +64,11 @@ class Pass:
         shift: Axial shift of the cutter (relief), mm.
     """
 
-    kind: str
+    kind: PassKind
     tool: int
     start: int
-    phi1: np.ndarray
-    points: np.ndarray
+    phi1: FloatArray
+    points: FloatArray
     level: float
     shift: float = 0.0
 
@@ -71,12 +84,14 @@ def _phi2_span(design: Design) -> tuple[float, float]:
     return groove_phi2_range(design, (-half, half))
 
 
-def _points(design: Design, phi1, start: int, z, shift: float = 0.0) -> np.ndarray:
+def _points(design: Design, phi1: FloatArray, start: int, z: Floats,
+            shift: float = 0.0) -> FloatArray:
     x, y = cutter_axis(design, design.i21 * phi1)
     return np.stack([x + shift, y, z, blank_angle_deg(phi1, start, design.z1)], axis=-1)
 
 
-def _passive_normals(design: Design, flank: str, z_range, n: int = 121):
+def _passive_normals(design: Design, flank: str, z_range: tuple[float, float],
+                     n: int = 121) -> FloatArray:
     """Normals (k, 3) of a passive flank over its section, inside the blank (S1)."""
     env = design.envelope
     lo, hi = groove_phi2_range(design, z_range)
@@ -89,11 +104,12 @@ def _passive_normals(design: Design, flank: str, z_range, n: int = 121):
 
 
 def _gap_crossing(design: Design, flank: str) -> float:
-    """Wheel angle (rad) at which ``flank``'s contact line (inside the blank) is centred on z = 0."""
+    """Wheel angle (rad) at which ``flank``'s contact line (inside the blank) is centred on z = 0.
+    """
     env = design.envelope
     u = np.linspace(design.u_min, design.tip_radius, 81)
 
-    def centre(phi2):
+    def centre(phi2: float) -> tuple[float, float]:
         p = env.flank_points(u, phi2 / env.i21, flank)
         inside = np.hypot(p[:, 0], p[:, 1]) <= design.tip_radius
         if not inside.any():  # far from mid mesh: the roller axis's side is what counts
@@ -119,13 +135,13 @@ def _gap_crossing(design: Design, flank: str) -> float:
 
 def relief_passes(design: Design, tolerance: float, tool: int) -> list[Pass]:
     """The relief passes of a split worm (none for one section), start 0."""
-    if design.layout != "split":
+    if design.layout != Layout.SPLIT:
         return []
-    out = []
+    out: list[Pass] = []
     for z_range, offsets in design.sections():
         if not offsets:  # flank_relief = 0: nothing to relieve
             continue
-        passive = max(offsets, key=offsets.get)
+        passive = max(offsets, key=lambda flank: offsets[flank])
         nz = _passive_normals(design, passive, z_range)[:, 2]
         # the tolerance on top: the interpolation may leave that much of the relief standing
         delta = (design.params.flank_relief + tolerance) / float(np.abs(nz).min())
@@ -137,7 +153,7 @@ def relief_passes(design: Design, tolerance: float, tool: int) -> list[Pass]:
         else:
             lo = cross
         phi1 = path_nodes(design, lo / design.i21, hi / design.i21, tolerance)
-        out.append(Pass("relief", tool, 0, phi1,
+        out.append(Pass(PassKind.RELIEF, tool, 0, phi1,
                         _points(design, phi1, 0, groove_floor(design, design.i21 * phi1), shift),
                         float(groove_floor(design, 0.0)[0]), shift))
     return out
@@ -153,23 +169,26 @@ def plan_passes(design: Design, options: CuttingOptions) -> list[Pass]:
     lo, hi = _phi2_span(design)
     phi1 = path_nodes(design, lo / design.i21, hi / design.i21, options.tolerance)
     floor = groove_floor(design, design.i21 * phi1)
-    same_tool = math.isclose(options.tool_diameter, 2 * design.R, rel_tol=0, abs_tol=1e-9)
+    same_tool = math.isclose(cast(float, options.tool_diameter), 2 * design.R, rel_tol=0,
+                             abs_tol=1e-9)
     finish_tool = 1 if same_tool else 2
     bottom = float(floor.min()) + options.stock
     # equal levels of at most `stepdown` from the blank's surface down to floor + stock
     n = max(1, math.ceil((design.tip_radius - bottom) / options.stepdown - 1e-9))
     levels = [design.tip_radius - (k + 1) * (design.tip_radius - bottom) / n for k in range(n)]
     relief = relief_passes(design, options.tolerance, finish_tool)
-    passes = []
+    passes: list[Pass] = []
     for start in range(design.z1):
         for level in levels:
             zz = np.maximum(level, floor + options.stock)
-            passes.append(Pass("roughing", 1, start, phi1, _points(design, phi1, start, zz), level))
+            passes.append(Pass(PassKind.ROUGHING, 1, start, phi1, _points(design, phi1, start, zz),
+                               level))
     for start in range(design.z1):
-        passes.append(Pass("finishing", finish_tool, start, phi1,
+        passes.append(Pass(PassKind.FINISHING, finish_tool, start, phi1,
                            _points(design, phi1, start, floor), float(floor.min())))
         for rp in relief:
             pts = rp.points.copy()
             pts[:, 3] = blank_angle_deg(rp.phi1, start, design.z1)
-            passes.append(Pass("relief", finish_tool, start, rp.phi1, pts, rp.level, rp.shift))
+            passes.append(Pass(PassKind.RELIEF, finish_tool, start, rp.phi1, pts, rp.level,
+                               rp.shift))
     return passes

@@ -24,9 +24,12 @@ each point by golden-section search over ``T``; the entry is smooth in ``T`` nea
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from ..geometry.arrays import BoolArray, FloatArray
 from .frames import worm_to_machine
 
 SUB_DEG = 1.0    # deg of A between samples of a segment
@@ -35,7 +38,8 @@ _GOLDEN = 40     # golden-section iterations (the bracket shrinks by 0.618 each)
 _CHUNK = 128     # points per vectorised block
 
 
-def _entry(p, m, state, radius, window):
+def _entry(p: FloatArray, m: FloatArray, state: FloatArray, radius: FloatArray,
+           window: float) -> FloatArray:
     """Entry ``s`` of the line ``p + s m`` into the cutter (inf where it stays clear).
 
     ``p``, ``m`` (..., 3) in S1 and ``state`` (..., 4), ``radius`` (...) broadcast together.
@@ -61,7 +65,8 @@ def _entry(p, m, state, radius, window):
     return np.where(ok, lo, np.inf)
 
 
-def sample_motion(positions: np.ndarray, radii: np.ndarray):
+def sample_motion(positions: FloatArray,
+                  radii: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Sampled states of a piecewise linear motion.
 
     Args:
@@ -81,13 +86,14 @@ def sample_motion(positions: np.ndarray, radii: np.ndarray):
     return seg + frac, states, radii[seg]
 
 
-def _state_at(T, positions):
+def _state_at(T: FloatArray, positions: FloatArray) -> FloatArray:
     i = np.clip(np.floor(T).astype(int), 0, len(positions) - 2)
     f = T - i
     return positions[i] + f[..., None] * (positions[i + 1] - positions[i])
 
 
-def machined_offsets(points, directions, positions, radii, window: float = 0.5) -> np.ndarray:
+def machined_offsets(points: ArrayLike, directions: ArrayLike, positions: ArrayLike,
+                     radii: ArrayLike, window: float = 0.5) -> FloatArray:
     """Where the motion leaves the surface along each point's line, ``s_b`` (mm, see above).
 
     Args:
@@ -135,11 +141,12 @@ def machined_offsets(points, directions, positions, radii, window: float = 0.5) 
     return out
 
 
-def _golden(p, m, lo, hi, positions, radii, window):
+def _golden(p: FloatArray, m: FloatArray, lo: FloatArray, hi: FloatArray,
+            positions: FloatArray, radii: FloatArray, window: float) -> FloatArray:
     """Smallest entry over ``T`` in ``[lo, hi]`` per point (golden-section search)."""
     ratio = (math.sqrt(5) - 1) / 2
 
-    def f(T):
+    def f(T: FloatArray) -> FloatArray:
         seg = np.clip(np.floor(T).astype(int), 0, len(radii) - 1)
         return _entry(p, m, _state_at(T, positions), radii[seg], window)
 
@@ -159,7 +166,10 @@ def _golden(p, m, lo, hi, positions, radii, window):
 EDGE_COS = math.cos(math.radians(20.0))  # vertex on an edge: incident faces turn more than this
 
 
-def machined_mesh(vertices, faces, positions, radii, window: float = 0.05, in_blank=None):
+def machined_mesh(vertices: ArrayLike, faces: ArrayLike, positions: ArrayLike, radii: ArrayLike,
+                  window: float = 0.05,
+                  in_blank: Callable[[FloatArray], BoolArray] | None = None
+                  ) -> tuple[FloatArray, FloatArray]:
     """The worm a program leaves, as a triangle mesh: each vertex of a mesh of the intended
     worm moved along its normal onto the machined surface.
 

@@ -9,21 +9,36 @@ from which :mod:`rollerworm.machining.ngc` writes the RS274/NGC text and
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
+from typing import cast
 
 import numpy as np
 
+from ..geometry.arrays import FloatArray
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
 from .frames import machine_to_worm
 from .interpolation import floor_error, sagitta, sampled_flank_error
-from .options import FIELD_NAMES, CuttingOptions, validate
-from .passes import SAFE_HEIGHT, groove_depth, plan_passes
+from .options import CuttingOptions, validate
+from .passes import SAFE_HEIGHT, Pass, PassKind, groove_depth, plan_passes
 
 RAPID_MM_PER_MIN = 5000.0    # assumed rapid rate of X, Y, Z for the cycle-time estimate
 RAPID_DEG_PER_MIN = 3600.0   # assumed rapid rate of the A axis (10 rpm)
 TOOL_CHANGE_MIN = 0.5        # assumed time of one tool change
 APPROACH = 1.0               # mm: rapid down to this above the pass's first point, then feed
 _LENGTH_SAMPLES = 8          # sub-points per segment for the feed path length
+
+
+Position = tuple[float, float, float, float]
+"""Machine position X, Y, Z (mm), A (deg)."""
+
+
+class MoveKind(StrEnum):
+    """What a :class:`Move` is: G0, G1 (inverse time) or a tool change."""
+
+    RAPID = "rapid"
+    FEED = "feed"
+    TOOL = "tool"
 
 
 @dataclass(frozen=True)
@@ -39,8 +54,8 @@ class Move:
         note: Comment written before the move (empty for none).
     """
 
-    kind: str
-    position: tuple | None
+    kind: MoveKind
+    position: Position | None
     minutes: float
     tool: int
     note: str = ""
@@ -64,8 +79,8 @@ class Toolpath:
 
     design: Design
     options: CuttingOptions
-    passes: tuple
-    tools: dict
+    passes: tuple[Pass, ...]
+    tools: dict[int, float]
     safe_z: float
     step: float
     error_bound: float
@@ -81,25 +96,26 @@ class Toolpath:
         """
         feed = self.options.feed
         out: list[Move] = []
-        pos, tool = None, None
+        pos: Position | None = None
+        tool: int | None = None
         for p in self.passes:
             if p.tool != tool:
                 tool = p.tool
-                out.append(Move("tool", None, TOOL_CHANGE_MIN, tool,
-                                f"tool {tool}: flat end mill D{self.tools[tool]:g}"))
+                out.append(Move(MoveKind.TOOL, None, TOOL_CHANGE_MIN, p.tool,
+                                f"tool {p.tool}: flat end mill D{self.tools[p.tool]:g}"))
             x, y, z, a = map(float, p.points[0])
             note = f"{p.kind} pass, start {p.start + 1}, " + {
-                "roughing": f"level Z{p.level:.3f}", "finishing": "groove floor",
-                "relief": f"axial shift {p.shift:+.4f} mm"}[p.kind]
-            out.append(_rapid(pos, (x, y, self.safe_z, a), tool, note))
-            out.append(_rapid(out[-1].position, (x, y, z + APPROACH, a), tool))
-            out.append(Move("feed", (x, y, z, a), APPROACH / feed, tool))
+                PassKind.ROUGHING: f"level Z{p.level:.3f}", PassKind.FINISHING: "groove floor",
+                PassKind.RELIEF: f"axial shift {p.shift:+.4f} mm"}[p.kind]
+            out.append(_rapid(pos, (x, y, self.safe_z, a), p.tool, note))
+            out.append(_rapid(out[-1].position, (x, y, z + APPROACH, a), p.tool))
+            out.append(Move(MoveKind.FEED, (x, y, z, a), APPROACH / feed, p.tool))
             minutes = _segment_minutes(p.points, feed)
             for k in range(1, len(p.points)):
-                out.append(Move("feed", tuple(map(float, p.points[k])), float(minutes[k - 1]),
-                                tool))
-            x, y, _, a = out[-1].position
-            out.append(_rapid(out[-1].position, (x, y, self.safe_z, a), tool))
+                xk, yk, zk, ak = map(float, p.points[k])
+                out.append(Move(MoveKind.FEED, (xk, yk, zk, ak), float(minutes[k - 1]), p.tool))
+            x, y, _, a = cast(Position, out[-1].position)
+            out.append(_rapid(out[-1].position, (x, y, self.safe_z, a), p.tool))
             pos = out[-1].position
         return out
 
@@ -109,15 +125,16 @@ class Toolpath:
         return sum(len(p.points) for p in self.passes)
 
 
-def _rapid(start, end, tool: int, note: str = "") -> Move:
+def _rapid(start: Position | None, end: Position, tool: int, note: str = "") -> Move:
     if start is None:
-        return Move("rapid", end, 0.0, tool, note)
+        return Move(MoveKind.RAPID, end, 0.0, tool, note)
     d = np.abs(np.subtract(end, start))
-    return Move("rapid", tuple(map(float, end)),
+    x, y, z, a = map(float, end)
+    return Move(MoveKind.RAPID, (x, y, z, a),
                 float(max(d[:3].max() / RAPID_MM_PER_MIN, d[3] / RAPID_DEG_PER_MIN)), tool, note)
 
 
-def _segment_minutes(points: np.ndarray, feed: float) -> np.ndarray:
+def _segment_minutes(points: FloatArray, feed: float) -> FloatArray:
     """Time (min) of each segment: the end-face centre's path relative to the blank over feed.
 
     The controller moves X, Y, Z, A linearly; the path is measured in the worm frame S1.
@@ -137,33 +154,36 @@ def cycle_minutes(moves: list[Move]) -> float:
     return float(sum(m.minutes for m in moves))
 
 
-def plan(design: Design, options: CuttingOptions = CuttingOptions(),
-         names: dict = FIELD_NAMES) -> Toolpath:
+_DEFAULT_OPTIONS = CuttingOptions()
+
+
+def plan(design: Design, options: CuttingOptions = _DEFAULT_OPTIONS) -> Toolpath:
     """Plan the machining of a design's worm by the generating method.
 
     Args:
         design: The drive.
         options: Cutting options; checked here (:func:`rollerworm.machining.options.validate`).
-        names: How options are named in error messages.
 
     Returns:
         The tool path.
 
     Raises:
-        DesignError: An option out of range (naming it), or a design the generating method
-            does not cut (a print clearance; a split gap too small for the relief passes).
+        ArgumentError: An option out of range, naming its field (``feed``, ``stock`` ...).
+        DesignError: A design the generating method does not cut (a print clearance; a split
+            gap too small for the relief passes).
     """
     if design.params.print_clearance:
         raise DesignError(f"print_clearance {design.params.print_clearance:g} mm is for printed "
                           "worms; the generating method cuts the exact flank (set it to 0)",
                           "print_clearance")
-    options = validate(options, design.R, groove_depth(design), names)
+    options = validate(options, design.R, groove_depth(design))
     passes = tuple(plan_passes(design, options))
-    tools = {1: options.tool_diameter}
+    tools = {1: cast(float, options.tool_diameter)}
     if max(p.tool for p in passes) == 2:
         tools[2] = 2 * design.R
-    finishing = next(p for p in passes if p.kind == "finishing")
+    finishing = next(p for p in passes if p.kind == PassKind.FINISHING)
     step = float(np.diff(finishing.phi1).max())
     return Toolpath(design, options, passes, tools, design.tip_radius + SAFE_HEIGHT, step,
                     sagitta(design, step), sampled_flank_error(design, finishing.phi1),
-                    max(floor_error(design, p.phi1) for p in passes if p.kind != "roughing"))
+                    max(floor_error(design, p.phi1) for p in passes
+                        if p.kind != PassKind.ROUGHING))

@@ -9,7 +9,7 @@ import argparse
 from pathlib import Path
 
 import rollerworm
-from rollerworm.export.machining_files import write_machine_frames
+from rollerworm.pipelines.machine import write_machine_frames
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -10,7 +10,7 @@ import pytest
 
 from rollerworm.cli import main
 from rollerworm.export.atomic import atomic_path
-from rollerworm.export.plots import plot_contact_lines, plot_performance, plot_study
+from rollerworm.figures.meshing import plot_contact_lines, plot_performance, plot_study
 from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import load_params

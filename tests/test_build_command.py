@@ -81,7 +81,7 @@ def test_bad_input_fails_before_anything_is_written(tmp_path, capsys, args, word
 
 
 def test_failed_write_leaves_no_file_that_looks_finished(tmp_path):
-    from rollerworm.export.files import atomic_path
+    from rollerworm.export.atomic import atomic_path
 
     target = tmp_path / "worm.step"
     with pytest.raises(RuntimeError):
@@ -94,7 +94,7 @@ def test_failed_write_leaves_no_file_that_looks_finished(tmp_path):
 def test_stl_stays_watertight_when_float32_merges_close_vertices(tmp_path):
     import trimesh
 
-    from rollerworm.export.files import write_stl
+    from rollerworm.export.stl import write_stl
 
     box = trimesh.creation.box(extents=(100.0, 100.0, 100.0))
     v, f = box.vertices.copy(), box.faces.copy()

@@ -11,6 +11,7 @@ import math
 import os
 
 import numpy as np
+from dataclasses import replace
 import pytest
 
 from rollerworm.cad import surfaces as sf
@@ -74,7 +75,7 @@ def test_assembly_step_reads_back_as_cadquerys_own_writer_gives_it(which, tmp_pa
     from cadquery.occ_impl.assembly import toCAF
 
     from rollerworm.cad.step_io import write_step
-    from rollerworm.export.files import write_assembly
+    from rollerworm.export.step import write_assembly
 
     _, model = built("paper-a75-z20")
     model = type(model)(model.design, model.worm_solid, model.wheel_parts, math.radians(23.0))
@@ -99,7 +100,7 @@ def test_assembly_step_reads_back_as_cadquerys_own_writer_gives_it(which, tmp_pa
 # --- GLB without trimesh ---------------------------------------------------------------------
 
 def _parts():
-    from rollerworm.export.files import MeshPart
+    from rollerworm.pipelines.build import mesh_part
 
     box_v = np.array([[x, y, z] for x in (0, 1) for y in (0, 2) for z in (0, 3)], float)
     box_t = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
@@ -108,10 +109,10 @@ def _parts():
     turn = np.eye(4)  # a proper rotation and a translation
     turn[:3, :3] = q * np.sign(np.linalg.det(q))
     turn[:3, 3] = [75.0, 1.5, -2.0]
-    return [MeshPart("worm", box_v * 10 + 0.123456789, box_t),
-            MeshPart("roller_01", box_v + 5, box_t, turn),
-            MeshPart("roller_02", box_v - 5, box_t, turn @ turn),
-            MeshPart("disk", box_v * 3, box_t, turn @ turn @ turn)]
+    return [mesh_part("worm", box_v * 10 + 0.123456789, box_t),
+            replace(mesh_part("roller_01", box_v + 5, box_t), placement=turn),
+            replace(mesh_part("roller_02", box_v - 5, box_t), placement=turn @ turn),
+            replace(mesh_part("disk", box_v * 3, box_t), placement=turn @ turn @ turn)]
 
 
 def _scene(path):
@@ -134,7 +135,7 @@ def test_glb_reads_back_with_trimesh_exactly_as_trimeshs_own_writer_gives_it(tmp
     from trimesh.visual.material import PBRMaterial
 
     from rollerworm.cad.assembly import part_colour, part_kind
-    from rollerworm.export.files import _GLTF_Y_UP, write_glb
+    from rollerworm.export.glb import _GLTF_Y_UP, write_glb
 
     parts = _parts()
     write_glb(tmp_path / "ours.glb", parts, root="drive")
@@ -258,7 +259,7 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
 # --- the forked writer ------------------------------------------------------------------------
 
 def test_forked_work_returns_its_result_and_raises_its_error_in_the_parent():
-    from rollerworm.cad import fork
+    from rollerworm.parallel import fork
     from rollerworm.export.atomic import OutputError
 
     def fails():

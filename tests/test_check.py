@@ -41,7 +41,7 @@ def worm_for(tmp_path_factory):
 
     The solids come from :func:`cad_samples.worm_of`, shared with the CAD tests.
     """
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     folder = tmp_path_factory.mktemp("cad-worms")
     made: dict = {}
@@ -367,7 +367,7 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
     worm = mesh_for(SAMPLE, "roller_radius=6.97")  # interfering: depths and volumes at steps
     steps = 8
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps)  # the split from 8 steps on
-    from rollerworm.cad import fork
+    from rollerworm.parallel import fork
 
     forked = []
     start = fork.start
@@ -384,3 +384,44 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
         assert np.array_equal(split.step_volume_mm3[kind], serial.step_volume_mm3[kind])
         assert np.array_equal(split.step_penetration_mm[kind], serial.step_penetration_mm[kind])
     assert split.worst_volume == serial.worst_volume and split.hint == serial.hint
+
+
+def test_the_second_process_is_switched_off_by_argument_and_environment(mesh_for, monkeypatch):
+    from rollerworm.checker import cycle
+    from rollerworm.parallel import fork
+
+    design = _design()
+    worm = mesh_for(SAMPLE, "roller_radius=6.97")
+    monkeypatch.setattr(cycle, "PARALLEL_STEPS", 8)
+    forked = []
+    start = fork.start
+    monkeypatch.setattr(fork, "start", lambda work: forked.append(1) or start(work))
+    two = check(design, worm, steps=8, tolerance=TOL, processes=2)
+    assert len(forked) == 1
+    one = check(design, worm, steps=8, tolerance=TOL, processes=1)
+    monkeypatch.setenv("ROLLERWORM_PROCESSES", "1")
+    env = check(design, worm, steps=8, tolerance=TOL)
+    assert len(forked) == 1  # neither forked
+    for result in (one, env):
+        assert np.array_equal(result.upper_arcsec, two.upper_arcsec)
+        assert np.array_equal(result.lower_arcsec, two.lower_arcsec)
+        assert result.volume_mm3 == two.volume_mm3 and result.penetration_mm == two.penetration_mm
+    monkeypatch.setenv("ROLLERWORM_PROCESSES", "2")
+    check(design, worm, steps=8, tolerance=TOL)
+    assert len(forked) == 2
+
+
+@pytest.mark.parametrize("kwargs, env, message", [
+    ({"processes": 3}, None, "processes 3 must be 1 or 2"),
+    ({}, "4", "ROLLERWORM_PROCESSES '4' must be 1 or 2"),
+    ({"steps": 0}, None, "steps 0 is out of range [1, 100000]"),
+    ({"tolerance": 0.0}, None, "tolerance 0.0 mm is out of range (0, 10]"),
+])
+def test_check_names_its_python_argument(kwargs, env, message, monkeypatch):
+    from rollerworm.geometry.errors import ArgumentError
+
+    if env is not None:
+        monkeypatch.setenv("ROLLERWORM_PROCESSES", env)
+    with pytest.raises(ArgumentError) as info:
+        check(_design(), None, **kwargs)
+    assert str(info.value) == message

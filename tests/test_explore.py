@@ -27,10 +27,10 @@ from rollerworm.exploration.objectives import (N_PHI1, OBJECTIVES, Goal, TrialSe
                                                evaluate_goals, parse_goals)
 from rollerworm.exploration.pareto import pareto_front, ranked_front
 from rollerworm.exploration.search import (SearchSpec, check_resumable, distribution,
-                                           run_search)
+                                           run_search, stored_results)
 from rollerworm.exploration.space import load_space, space_from_mapping
 from rollerworm.exploration.trial import COMPLETE, INFEASIBLE, TrialResult, evaluate_trial
-from rollerworm.export.exploration_files import write_best, write_trials
+from rollerworm.pipelines.explore import write_best, write_trials
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.performance import analyze_mesh
@@ -132,18 +132,12 @@ def test_a_refused_exploration_loads_no_cad_plotting_or_cluster_package(tmp_path
     assert json.loads(r.stdout) == [2, []], r.stderr
 
 
-def test_load_objectives_need_their_module_and_the_operating_point():
-    import importlib.util
-
+def test_load_objectives_need_the_operating_point():
     with pytest.raises(DesignError) as info:
         parse_goals(["hertz_pressure_max"], TrialSettings())
-    if importlib.util.find_spec("rollerworm.load.analysis") is None:
-        assert str(info.value) == ("objective hertz_pressure_max needs rollerworm.load, "
-                                   "not available")
-    else:
-        assert str(info.value) == "objective hertz_pressure_max needs --torque"
-        with pytest.raises(DesignError, match="needs --speed"):
-            parse_goals(["film_parameter_min"], TrialSettings(torque_nm=10.0))
+    assert str(info.value) == "objective hertz_pressure_max needs --torque"
+    with pytest.raises(DesignError, match="needs --speed"):
+        parse_goals(["film_parameter_min"], TrialSettings(torque_nm=10.0))
 
 
 def test_space_forms_give_their_distributions(sample_params):
@@ -354,7 +348,6 @@ def test_real_cluster_loses_a_worker_and_every_trial_completes_once_as_in_the_se
     import optuna
     from distributed import Client
 
-    from rollerworm.exploration.search import _result
 
     dask = str(Path(sys.executable).parent / "dask")
     port = _free_port()
@@ -400,7 +393,7 @@ def test_real_cluster_loses_a_worker_and_every_trial_completes_once_as_in_the_se
     study = optuna.load_study(study_name="explore", storage=f"sqlite:///{out / 'study.db'}")
     assert [t.number for t in study.trials] == list(range(20))
     assert all(t.state.is_finished() for t in study.trials)
-    cluster = [_result(t) for t in study.trials]
+    cluster = stored_results(study)
     rows = _rows(out / "trials.csv")
     assert [int(r["number"]) for r in rows] == list(range(20))  # each trial once
 

@@ -37,8 +37,13 @@ def mesh_build(sample_build):
 # --- failed writes ----------------------------------------------------------------------
 
 def _fail_glb_half_written(monkeypatch):
-    """Path.write_bytes (the GLB writer's) writes half its data, then the disk is full."""
+    """Path.write_bytes of a GLB file writes half its data, then the disk is full (the PNG
+    writer's write_bytes still works)."""
+    write_bytes = pathlib.Path.write_bytes
+
     def full_disk(self, data):
+        if self.suffix != ".glb":
+            return write_bytes(self, data)
         with open(self, "wb") as fh:
             fh.write(data[:len(data) // 2])
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
@@ -96,7 +101,7 @@ def test_step_writer_status_and_trailer_are_checked(tmp_path, monkeypatch, statu
     import cadquery as cq
 
     from rollerworm.export.atomic import OutputError
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     _fake_step_writer(monkeypatch, status_ok, cut)
     with pytest.raises(OutputError, match=rf"worm\.step: .*{reason}") as caught:
@@ -109,7 +114,7 @@ def test_complete_step_file_passes_the_trailer_check(tmp_path, monkeypatch):
     import cadquery as cq
 
     from rollerworm.cad.step_io import step_complete
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     write_step_shape(tmp_path / "box.step", cq.Solid.makeBox(1, 2, 3).wrapped, "box")
     assert step_complete(tmp_path / "box.step")
@@ -295,7 +300,7 @@ def test_worm_step_is_one_named_coloured_product(tmp_path):
 
     from rollerworm.cad.assembly import COLOURS
     from rollerworm.cad.step_io import label_name
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     _, model = built("paper-a75-z20")
     write_step_shape(tmp_path / "worm.step", model.worm_solid.shape, "worm")
@@ -312,7 +317,7 @@ def test_assembly_step_names_every_instance(tmp_path):
     from OCP.TDF import TDF_LabelSequence
 
     from rollerworm.cad.step_io import label_name
-    from rollerworm.export.files import write_assembly
+    from rollerworm.export.step import write_assembly
 
     d, model = built("paper-a75-z20")
     write_assembly(tmp_path / "assembly.step", model.assembly)

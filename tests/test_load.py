@@ -16,7 +16,6 @@ import numpy as np
 import pytest
 
 from rollerworm.geometry import catalogue
-from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
 from rollerworm.load import ehl, hertz
@@ -320,11 +319,13 @@ def test_bad_load_input_is_one_line_exit_2_and_no_files(tmp_path, args, words):
 
 
 def test_bad_operating_point_names_its_parameter(design):
-    for torque, speed, name in ((0.0, 300.0, "torque"), (100.0, -1.0, "speed"),
-                                (float("nan"), 300.0, "torque")):
-        with pytest.raises(DesignError) as info:
+    from rollerworm.geometry.errors import ArgumentError
+
+    for torque, speed, name in ((0.0, 300.0, "torque_nm"), (100.0, -1.0, "speed_rpm"),
+                                (float("nan"), 300.0, "torque_nm")):
+        with pytest.raises(ArgumentError) as info:
             load_analysis(design, torque, speed)
-        assert info.value.parameter == name
+        assert info.value.argument == name and str(info.value).startswith(name + " ")
 
 
 def test_info_says_what_the_catalogue_roller_set():

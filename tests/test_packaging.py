@@ -57,27 +57,32 @@ def test_the_wheel_ships_every_module_of_every_layer(wheel):
     wanted = {m.removesuffix(".__init__") for m in source_modules()}
     assert wanted - shipped == set()
     assert {"rollerworm.geometry.envelope", "rollerworm.cad.worm", "rollerworm.checker.cycle",
-            "rollerworm.export.files", "rollerworm.cli"} <= shipped
+            "rollerworm.export.glb", "rollerworm.pipelines.build", "rollerworm.cli"} <= shipped
 
 
-def test_a_layer_folder_without_init_is_reported_missing(tmp_path):
-    # what the wheel test compares: modules found on disk against the package list
-    (tmp_path / "geometry").mkdir()
-    (tmp_path / "geometry" / "__init__.py").write_text("")
-    (tmp_path / "geometry" / "envelope.py").write_text("")
-    (tmp_path / "tca").mkdir()
-    (tmp_path / "tca" / "errors.py").write_text("")
-    sys.path.insert(0, str(ROOT))
-    try:
-        import setup as layout  # the checkout's setup.py, which maps the folders
-    finally:
-        sys.path.remove(str(ROOT))
-    layout.ROOT = tmp_path
-    try:
-        packaged = set(layout.package_dirs())
-    finally:
-        layout.ROOT = ROOT
-    assert packaged == {"rollerworm", "rollerworm.geometry"}  # tca has no __init__.py
+def unlinked_layers(root: Path) -> set[str]:
+    """Top-level folders of ``root`` holding an ``__init__.py`` that ``root/rollerworm`` does
+    not link in (``rollerworm/NAME -> ../NAME``): layers the package would not ship."""
+    layers = {init.parent.name for init in root.glob("*/__init__.py")
+              if init.parent.name not in NOT_PACKAGED | {"rollerworm"}
+              and not init.parent.name.startswith(".")}
+    linked = {p.name for p in (root / "rollerworm").iterdir()
+              if p.is_symlink() and p.resolve() == (root / p.name).resolve()}
+    return layers - linked
+
+
+def test_every_layer_folder_is_linked_into_the_package():
+    assert unlinked_layers(ROOT) == set()
+    assert len(list((ROOT / "rollerworm").iterdir())) > 10
+
+
+def test_a_layer_folder_without_a_link_is_reported_missing(tmp_path):
+    for name in ("rollerworm", "geometry", "tca", "notes"):
+        (tmp_path / name).mkdir()
+    for name in ("rollerworm", "geometry", "tca"):
+        (tmp_path / name / "__init__.py").write_text("")
+    (tmp_path / "rollerworm" / "geometry").symlink_to("../geometry")
+    assert unlinked_layers(tmp_path) == {"tca"}  # notes/ holds no __init__.py
 
 
 def test_installed_wheel_imports_and_runs_without_the_checkout(wheel, tmp_path):

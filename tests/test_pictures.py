@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from rollerworm.export.plots import plot_study
-from rollerworm.export.raster import CUT_SHADE, Camera, Part, render
+from rollerworm.figures.meshing import plot_study
+from rollerworm.figures.raster import CUT_SHADE, Camera, Part, render
 from rollerworm.geometry.performance import QUANTITIES
 from rollerworm.geometry.study import PairMean, StudyPoint, StudyResult
 
@@ -84,15 +84,16 @@ def test_sample_preview_shows_the_rollers_in_mesh_and_names_the_design(tmp_path)
     from matplotlib.image import imread
 
     from cad_samples import built
-    from rollerworm.export import preview
-    from rollerworm.export.files import write_png
+    from rollerworm.export.png import write_png
+    from rollerworm.figures import preview
+    from rollerworm.figures.canvas import png_bytes
 
     design, model = built("paper-a75-z20")
     fig = preview.preview_figure(model)
     title = fig.get_suptitle()
     for text in ("a = 75 mm", "Z1/Z2 = 1/20", "R = 7 mm", "right-hand", "single layout"):
         assert text in title
-    write_png(tmp_path / "preview.png", fig, dpi=preview.DPI)
+    write_png(tmp_path / "preview.png", png_bytes(fig, dpi=preview.DPI))
     image = imread(tmp_path / "preview.png")[..., :3]
     w1, w2 = preview.PANEL_INCHES["whole"][0], preview.PANEL_INCHES["mesh"][0]
     close_up = image[:, round(image.shape[1] * w1 / (w1 + w2)):]
@@ -171,7 +172,7 @@ def test_sweep_marks_where_the_rollers_in_mesh_change():
 
 
 def test_tracks_follow_a_roller_whose_wheel_angle_drifts_and_stop_at_an_infeasible_value():
-    from rollerworm.export.plots import roller_tracks
+    from rollerworm.geometry.tracks import roller_tracks
 
     def point(z2, ks):  # rollers k pitches from the centre at Z2 = z2, flank A only
         pairs = tuple(PairMean(1, "entry", "A", 2 * math.pi * k / z2, {}) for k in ks)

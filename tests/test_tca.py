@@ -23,10 +23,12 @@ import numpy as np
 import pytest
 
 from rollerworm.cli import main
-from rollerworm.contact.errors import AssemblyErrors, errors_from_mapping, parse_errors
+from rollerworm.cli.flags import message
+from rollerworm.cli.options import parse_errors
+from rollerworm.contact.errors import AssemblyErrors, errors_from_mapping
 from rollerworm.contact.sensitivity import linear_tca, sensitivity
 from rollerworm.contact.tca import contact_gaps, tca
-from rollerworm.geometry.errors import DesignError
+from rollerworm.geometry.errors import RollerwormError
 from rollerworm.geometry.meshing import rollers_in_mesh, working_zone
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
@@ -65,18 +67,20 @@ def test_errors_parse_with_units_and_defaults():
 
 
 @pytest.mark.parametrize("text, name, words", [
-    ("centre_distance=2", "centre_distance", ["2", "[-1, 1]", "mm"]),
-    ("shaft_angle=nan", "shaft_angle", ["nan", "finite"]),
-    ("roller_index=1e9", "roller_index", ["roller_index=1e9 (arcsec)", "[-600, 600]"]),
-    ("roller_radius=abc", "roller_radius", ["abc", "not a number"]),
-    ("roller_size=1", "roller_size", ["unknown", "centre_distance"]),
+    ("centre_distance=2", 'errors["centre_distance"]', ["2", "[-1, 1]", "mm"]),
+    ("shaft_angle=nan", 'errors["shaft_angle"]', ["nan", "finite"]),
+    ("roller_index=1e9", 'errors["roller_index"]', ["roller_index=1e9 (arcsec)", "[-600, 600]"]),
+    ("roller_radius=abc", 'errors["roller_radius"]', ["abc", "not a number"]),
+    ("roller_size=1", "errors", ["unknown", "centre_distance"]),
     ("centre_distance", "--error", ["NAME=VALUE"]),
 ])
 def test_bad_error_names_the_error_its_value_and_range(text, name, words):
-    with pytest.raises(DesignError) as info:
+    # the library names the Python argument; the command line shows it as --error NAME=VALUE
+    with pytest.raises(RollerwormError) as info:
         parse_errors([text])
     assert info.value.parameter == name
-    assert all(w in str(info.value) for w in words), str(info.value)
+    shown = message(info.value)
+    assert all(w in shown for w in words), shown
 
 
 @pytest.mark.parametrize("argv, words", [
@@ -470,7 +474,7 @@ def _check_against_tca(worm_for, config, errors: dict, steps: int):
 def worm_for(tmp_path_factory):
     """STEP file of a sample's CAD worm (built once per module)."""
     from cad_samples import worm_of
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
 
     folder = tmp_path_factory.mktemp("tca-worms")
     made = {}

@@ -32,7 +32,7 @@ def test_roller_and_pin_volumes_are_analytic(sample):
 def test_wheel_step_has_named_disk_rollers_and_pins(sample, tmp_path):
     import cadquery as cq
 
-    from rollerworm.export.files import write_assembly
+    from rollerworm.export.step import write_assembly
 
     _, d, model = sample
     write_assembly(tmp_path / "wheel.step", model.wheel)
@@ -49,7 +49,7 @@ def test_wheel_step_has_named_disk_rollers_and_pins(sample, tmp_path):
 def test_assembly_step_holds_worm_and_wheel(name, tmp_path):
     import cadquery as cq
 
-    from rollerworm.export.files import write_assembly
+    from rollerworm.export.step import write_assembly
 
     d, model = built(name)
     write_assembly(tmp_path / "assembly.step", model.assembly)

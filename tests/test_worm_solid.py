@@ -47,7 +47,7 @@ def test_stl_is_watertight_manifold_and_matches_brep_volume(sample, tmp_path):
     import manifold3d
     import trimesh
 
-    from rollerworm.export.files import write_stl
+    from rollerworm.export.stl import write_stl
 
     name, _, model = sample
     result = audited(name)
@@ -218,7 +218,7 @@ def test_volume_is_integrated_accurately_enough_to_survive_the_step_round_trip(t
     import cadquery as cq
 
     from rollerworm.cad.worm import build_worm
-    from rollerworm.export.files import write_step_shape
+    from rollerworm.export.step import write_step_shape
     from rollerworm.geometry.rules import resolve
     from rollerworm.geometry.params import params_from_mapping
 
