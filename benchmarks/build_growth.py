@@ -57,9 +57,15 @@ print(json.dumps(dict(seconds=sorted(times)[len(times) // 2], faces=sf.face_coun
 
 def probe(python: str, config: str, runs: int, turns: int, starts: int, sets) -> dict:
     """Build one design in a fresh ``python``; its median time (s) and face counts."""
-    with tempfile.TemporaryDirectory() as cwd:  # not the repository: -c would import its rollerworm/
-        out = subprocess.run([python, "-c", _PROBE, config, str(runs), str(turns), str(starts),
-                              *sets], capture_output=True, text=True, cwd=cwd)
+    with (
+        tempfile.TemporaryDirectory() as cwd
+    ):  # not the repository: -c would import its rollerworm/
+        out = subprocess.run(
+            [python, "-c", _PROBE, config, str(runs), str(turns), str(starts), *sets],
+            capture_output=True,
+            text=True,
+            cwd=cwd,
+        )
     if out.returncode:
         return dict(refused=f"exit {out.returncode}: {out.stderr.strip().splitlines()[-1][:100]}")
     return json.loads(out.stdout)
@@ -72,14 +78,22 @@ def main() -> int:
     ap.add_argument("--baseline", metavar="PYTHON", default=None)
     ap.add_argument("--turns", default="1,2,3,4,5,6")
     ap.add_argument("--starts", default="1,2,3,4")
-    ap.add_argument("--set", dest="sets", action="append", default=None, metavar="KEY=VALUE",
-                    help=f"design family (default {' '.join(FAMILY)})")
+    ap.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=None,
+        metavar="KEY=VALUE",
+        help=f"design family (default {' '.join(FAMILY)})",
+    )
     args = ap.parse_args()
     sets = tuple(args.sets) if args.sets else FAMILY
     config = str(Path(args.config).resolve())
     print(f"family: {config} --set {' --set '.join(sets)}; build_worm, median of {args.runs}")
-    head = (f"{'Z1':>3s} {'turns':>5s} {'L mm':>7s} {'faces':>6s} {'new s':>7s} "
-            f"{'ms/face':>8s} {'s/turn':>7s} {'growth':>7s}")
+    head = (
+        f"{'Z1':>3s} {'turns':>5s} {'L mm':>7s} {'faces':>6s} {'new s':>7s} "
+        f"{'ms/face':>8s} {'s/turn':>7s} {'growth':>7s}"
+    )
     if args.baseline:
         head += f" {'old s':>7s} {'new/old':>8s}"
     print(head, flush=True)
@@ -87,19 +101,27 @@ def main() -> int:
     for starts in map(int, args.starts.split(",")):
         for turns in map(int, args.turns.split(",")):
             new = probe(sys.executable, config, args.runs, turns, starts, sets)
-            old = probe(args.baseline, config, args.runs, turns, starts, sets) \
-                if args.baseline else None
+            old = (
+                probe(args.baseline, config, args.runs, turns, starts, sets)
+                if args.baseline
+                else None
+            )
             if "refused" in new:
                 print(f"{starts:3d} {turns:5d}  refused: {new['refused']}", flush=True)
                 continue
             per_turn = new["seconds"] / (turns * starts)
             base_per_turn = base_per_turn or per_turn
-            line = (f"{starts:3d} {turns:5d} {new['length']:7.1f} {new['faces']:6d} "
-                    f"{new['seconds']:7.2f} {1e3 * new['seconds'] / new['faces']:8.1f} "
-                    f"{per_turn:7.3f} {per_turn / base_per_turn:7.2f}")
+            line = (
+                f"{starts:3d} {turns:5d} {new['length']:7.1f} {new['faces']:6d} "
+                f"{new['seconds']:7.2f} {1e3 * new['seconds'] / new['faces']:8.1f} "
+                f"{per_turn:7.3f} {per_turn / base_per_turn:7.2f}"
+            )
             if old is not None:
-                line += (f" {old['seconds']:7.2f} {new['seconds'] / old['seconds']:8.2f}"
-                         if "seconds" in old else f"  old: {old['refused']}")
+                line += (
+                    f" {old['seconds']:7.2f} {new['seconds'] / old['seconds']:8.2f}"
+                    if "seconds" in old
+                    else f"  old: {old['refused']}"
+                )
             print(line, flush=True)
     return 0
 

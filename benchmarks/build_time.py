@@ -45,8 +45,11 @@ def timed_build(python: str, config: str, extra=()) -> tuple[float, dict]:
         cpu = cpu_seconds()
         start = time.perf_counter()
         # run in the output folder: from the repository, ``-m`` would import its rollerworm/
-        subprocess.run([python, "-m", "rollerworm.cli", "build", config, "--out", out,
-                        "--quiet", *extra], check=True, cwd=out)
+        subprocess.run(
+            [python, "-m", "rollerworm.cli", "build", config, "--out", out, "--quiet", *extra],
+            check=True,
+            cwd=out,
+        )
         seconds = time.perf_counter() - start
         timings = json.loads((Path(out) / "report.json").read_text())["timings"]
         timings["cpu_s"] = cpu_seconds() - cpu
@@ -69,19 +72,33 @@ def phase_table(reports: dict[str, list[dict]]) -> list[str]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("config", nargs="?", default=str(ROOT / "samples" / "paper-a75-z20.toml"),
-                        type=lambda p: str(Path(p).resolve()))
+    parser.add_argument(
+        "config",
+        nargs="?",
+        default=str(ROOT / "samples" / "paper-a75-z20.toml"),
+        type=lambda p: str(Path(p).resolve()),
+    )
     parser.add_argument("--runs", type=int, default=5)
-    parser.add_argument("--baseline", metavar="PYTHON", default=None,
-                        help="interpreter running the old code, timed interleaved with this one")
+    parser.add_argument(
+        "--baseline",
+        metavar="PYTHON",
+        default=None,
+        help="interpreter running the old code, timed interleaved with this one",
+    )
     parser.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE")
-    parser.add_argument("--target", type=float, default=TARGET_S,
-                        help=f"target median, s (default {TARGET_S:g}: the sample; 15 for the "
-                             "three-start class)")
+    parser.add_argument(
+        "--target",
+        type=float,
+        default=TARGET_S,
+        help=f"target median, s (default {TARGET_S:g}: the sample; 15 for the three-start class)",
+    )
     args = parser.parse_args()
     extra = [x for kv in args.sets for x in ("--set", kv)]
-    codes = {"new": sys.executable} if args.baseline is None else {
-        "old": args.baseline, "new": sys.executable}
+    codes = (
+        {"new": sys.executable}
+        if args.baseline is None
+        else {"old": args.baseline, "new": sys.executable}
+    )
     times = {k: [] for k in codes}
     reports = {k: [] for k in codes}
     for k in range(args.runs):
@@ -89,8 +106,9 @@ def main() -> int:
             seconds, timings = timed_build(python, args.config, extra)
             times[label].append(seconds)
             reports[label].append(timings)
-            print(f"run {k + 1} {label}: {seconds:.2f} s (CPU {timings['cpu_s']:.2f} s)",
-                  flush=True)
+            print(
+                f"run {k + 1} {label}: {seconds:.2f} s (CPU {timings['cpu_s']:.2f} s)", flush=True
+            )
     medians = {label: statistics.median(t) for label, t in times.items()}
     print(f"\nwhole process, median of {args.runs}:")
     for label, m in medians.items():

@@ -27,21 +27,51 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("config", nargs="?", default=str(ROOT / "samples" / "paper-a75-z20.toml"),
-                        type=lambda p: str(Path(p).resolve()))
+    parser.add_argument(
+        "config",
+        nargs="?",
+        default=str(ROOT / "samples" / "paper-a75-z20.toml"),
+        type=lambda p: str(Path(p).resolve()),
+    )
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--steps", type=int, default=360)
     parser.add_argument("--baseline", metavar="PYTHON", default=None)
     args = parser.parse_args()
-    codes = {"new": sys.executable} if args.baseline is None else {
-        "old": args.baseline, "new": sys.executable}
+    codes = (
+        {"new": sys.executable}
+        if args.baseline is None
+        else {"old": args.baseline, "new": sys.executable}
+    )
     times = {k: [] for k in codes}
     with tempfile.TemporaryDirectory() as tmp:
         # run in tmp: from the repository, ``-m`` would import its rollerworm/ folder
-        subprocess.run([sys.executable, "-m", "rollerworm.cli", "build", args.config, "--out",
-                        tmp, "--formats", "step", "--quiet"], check=True, cwd=tmp)
-        cmd = ["-m", "rollerworm.cli", "check", args.config, "--worm", f"{tmp}/worm.step",
-               "--steps", str(args.steps), "--quiet"]
+        subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "rollerworm.cli",
+                "build",
+                args.config,
+                "--out",
+                tmp,
+                "--formats",
+                "step",
+                "--quiet",
+            ],
+            check=True,
+            cwd=tmp,
+        )
+        cmd = [
+            "-m",
+            "rollerworm.cli",
+            "check",
+            args.config,
+            "--worm",
+            f"{tmp}/worm.step",
+            "--steps",
+            str(args.steps),
+            "--quiet",
+        ]
         for k in range(args.runs):
             for label, python in codes.items():
                 start = time.perf_counter()

@@ -30,8 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from rollerworm.checker.cycle import check
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.params import load_params
+from rollerworm.geometry.rules import resolve
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import hobbing_baseline  # noqa: E402
@@ -44,17 +44,25 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=360)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--tolerance", type=float, default=0.01)
-    ap.add_argument("--baseline", type=int, default=1,
-                    help="runs of the boolean-only method (0: skip)")
-    ap.add_argument("--failing-radius", type=float, default=6.97,
-                    help="roller radius of the interfering worm, mm (0: skip that case)")
+    ap.add_argument(
+        "--baseline", type=int, default=1, help="runs of the boolean-only method (0: skip)"
+    )
+    ap.add_argument(
+        "--failing-radius",
+        type=float,
+        default=6.97,
+        help="roller radius of the interfering worm, mm (0: skip that case)",
+    )
     args = ap.parse_args(argv)
     design = resolve(load_params(hobbing_baseline.SAMPLE))
     worm = args.worm if args.worm is not None else _step_worm(design)
     failing = None
     if args.failing_radius:
-        failing = _step_worm(resolve(load_params(
-            hobbing_baseline.SAMPLE, (f"roller_radius={args.failing_radius:g}",))))
+        failing = _step_worm(
+            resolve(
+                load_params(hobbing_baseline.SAMPLE, (f"roller_radius={args.failing_radius:g}",))
+            )
+        )
     times, bad_times = [], []
     for _ in range(args.repeat):
         result, t = _timed(design, worm, args)
@@ -65,20 +73,26 @@ def main(argv=None) -> int:
             bad_times.append(t)
             print(f"interfering run {len(bad_times)}: {t:.2f} s", flush=True)
     med = statistics.median(times)
-    print(f"median of {args.repeat}: {med:.2f} s for {args.steps} steps "
-          f"(target <= 20 s); {int(result.boolean_parts.sum())} parts went to manifold3d, "
-          f"{int(result.rollers_tested.sum())} roller poses tested")
+    print(
+        f"median of {args.repeat}: {med:.2f} s for {args.steps} steps "
+        f"(target <= 20 s); {int(result.boolean_parts.sum())} parts went to manifold3d, "
+        f"{int(result.rollers_tested.sum())} roller poses tested"
+    )
     _figures(result)
     if failing is not None:
         bad_med = statistics.median(bad_times)
-        print(f"interfering worm (roller_radius={args.failing_radius:g}): median of "
-              f"{args.repeat}: {bad_med:.2f} s; {int(bad.clipped_parts.sum())} parts' volumes "
-              f"from the clipped triangles, {int(bad.boolean_parts.sum())} to manifold3d")
+        print(
+            f"interfering worm (roller_radius={args.failing_radius:g}): median of "
+            f"{args.repeat}: {bad_med:.2f} s; {int(bad.clipped_parts.sum())} parts' volumes "
+            f"from the clipped triangles, {int(bad.boolean_parts.sum())} to manifold3d"
+        )
         _figures(bad)
         print(f"ratio interfering / passing (medians, same run): {bad_med / med:.2f} (target 1)")
     one = _one_boolean(design, worm, args.tolerance)
-    print(f"baseline: one step's boolean of the old method (sector wedges ^ tested parts) "
-          f"{one * 1e3:.1f} ms median of 10; the check costs {med / one:.0f} of them")
+    print(
+        f"baseline: one step's boolean of the old method (sector wedges ^ tested parts) "
+        f"{one * 1e3:.1f} ms median of 10; the check costs {med / one:.0f} of them"
+    )
     if args.baseline > 0:
         old = []
         for _ in range(args.baseline):
@@ -86,17 +100,22 @@ def main(argv=None) -> int:
             ref = check(design, worm, steps=args.steps, tolerance=args.tolerance, prefilter=False)
             old.append(time.perf_counter() - t0)
             print(f"boolean-only run {len(old)}: {old[-1]:.2f} s", flush=True)
-        print(f"baseline: boolean-only method median of {args.baseline}: "
-              f"{statistics.median(old):.2f} s ({int(ref.boolean_parts.sum())} parts to manifold3d)"
-              f"; speed-up {statistics.median(old) / med:.1f}x; same figures: {_same(result, ref)}")
+        print(
+            f"baseline: boolean-only method median of {args.baseline}: "
+            f"{statistics.median(old):.2f} s ({int(ref.boolean_parts.sum())} parts to manifold3d)"
+            f"; speed-up {statistics.median(old) / med:.1f}x; same figures: {_same(result, ref)}"
+        )
         if failing is not None:
             t0 = time.perf_counter()
-            ref = check(design, failing, steps=args.steps, tolerance=args.tolerance,
-                        prefilter=False)
-            print(f"baseline: interfering worm, boolean-only method: "
-                  f"{time.perf_counter() - t0:.2f} s ({int(ref.boolean_parts.sum())} parts to "
-                  f"manifold3d); same figures: {_same(bad, ref)} (largest volume difference "
-                  f"{_volume_difference(bad, ref):.2g} mm^3)")
+            ref = check(
+                design, failing, steps=args.steps, tolerance=args.tolerance, prefilter=False
+            )
+            print(
+                f"baseline: interfering worm, boolean-only method: "
+                f"{time.perf_counter() - t0:.2f} s ({int(ref.boolean_parts.sum())} parts to "
+                f"manifold3d); same figures: {_same(bad, ref)} (largest volume difference "
+                f"{_volume_difference(bad, ref):.2g} mm^3)"
+            )
     return 0
 
 
@@ -117,42 +136,51 @@ def _timed(design, worm, args):
 
 
 def _figures(result) -> None:
-    print(f"passed {result.passed}  backlash {result.backlash_arcsec:.2f} arcsec "
-          f"(limit {result.max_backlash_arcsec:.2f})  penetration {result.penetration_mm:.4f} mm  "
-          f"volume {result.volume_mm3:.6g} mm^3")
+    print(
+        f"passed {result.passed}  backlash {result.backlash_arcsec:.2f} arcsec "
+        f"(limit {result.max_backlash_arcsec:.2f})  penetration {result.penetration_mm:.4f} mm  "
+        f"volume {result.volume_mm3:.6g} mm^3"
+    )
 
 
 def _volume_difference(result, ref) -> float:
-    return max(float(np.abs(result.step_volume_mm3[k] - ref.step_volume_mm3[k]).max())
-               for k in ref.step_volume_mm3)
+    return max(
+        float(np.abs(result.step_volume_mm3[k] - ref.step_volume_mm3[k]).max())
+        for k in ref.step_volume_mm3
+    )
 
 
 def _same(result, ref) -> bool:
     """Same figures: backlash and penetration equal, volumes equal to round-off (1e-8 rel.;
     the boolean-only method sums booleans over plane-cut worm wedges)."""
-    return all(np.allclose(result.step_volume_mm3[k], ref.step_volume_mm3[k], rtol=1e-8,
-                           atol=1e-12) for k in ref.step_volume_mm3) \
-        and result.backlash_arcsec == ref.backlash_arcsec \
+    return (
+        all(
+            np.allclose(result.step_volume_mm3[k], ref.step_volume_mm3[k], rtol=1e-8, atol=1e-12)
+            for k in ref.step_volume_mm3
+        )
+        and result.backlash_arcsec == ref.backlash_arcsec
         and result.penetration_mm == ref.penetration_mm
+    )
 
 
 def _one_boolean(design, worm, tol: float, repeat: int = 10) -> float:
     """Median wall time of one step's boolean of the old method at phi1 = 0: the sector wedges
     intersected with all tested parts composed (the call every step made before the prefilter)."""
+    import manifold3d as m3d
+
     from rollerworm.checker.interference import WormWedges, _volume, placed_parts
     from rollerworm.checker.wheel_solids import roller_affine, shrunk_solids
-    from rollerworm.geometry.wheel import WheelLayout
     from rollerworm.checker.worm_mesh import worm_mesh
-
-    import manifold3d as m3d
+    from rollerworm.geometry.wheel import WheelLayout
 
     mesh = worm_mesh(worm, design, tol)
     geom = WheelLayout.of(design)
     wedges = WormWedges.split(mesh.solid, mesh.vertices)
     solids = shrunk_solids(geom, tol)
     phi2 = float(design.envelope.wheel_angle(0.0, 0, design.z2))
-    mats = {j: roller_affine(design, 0.0, phi2 + 2 * math.pi * j / design.z2)
-            for j in range(design.z2)}
+    mats = {
+        j: roller_affine(design, 0.0, phi2 + 2 * math.pi * j / design.z2) for j in range(design.z2)
+    }
     rollers, wheel = placed_parts(wedges, solids, mats, mats[0])
     part = m3d.Manifold.compose(list(rollers.values()) + ([wheel] if wheel is not None else []))
     cells = wedges.sector(0.0, geom.u_min - tol)

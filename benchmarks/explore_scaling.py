@@ -56,15 +56,19 @@ def main() -> int:
 
     try:
         for executor in clusters.values():  # every worker imports and resolves once
-            futures = [executor.submit(evaluate_trial, -1, params, {}, goals, TrialSettings())
-                       for _ in range(executor.workers)]
+            futures = [
+                executor.submit(evaluate_trial, -1, params, {}, goals, TrialSettings())
+                for _ in range(executor.workers)
+            ]
             assert all(f.result().state == COMPLETE for f in futures)
         reference = search(1)  # the trials (untimed: optuna's first import and tables)
         assert all(r.state == COMPLETE for r in reference), "the space should hold no refusals"
         for _ in range(args.repeats):
             start = time.perf_counter()
-            direct = [evaluate_trial(r.number, params, r.params, goals, TrialSettings())
-                      for r in reference]
+            direct = [
+                evaluate_trial(r.number, params, r.params, goals, TrialSettings())
+                for r in reference
+            ]
             times["direct"].append(time.perf_counter() - start)
             assert all(a.same_outcome(b) for a, b in zip(direct, reference))
             for workers in (1, 2):
@@ -79,19 +83,30 @@ def main() -> int:
     med = {k: statistics.median(v) for k, v in times.items()}
     rate = {k: 60 * args.trials / v for k, v in med.items()}
     n = args.trials
-    print(f"{n} analysis trials, batch {spec.batch}, median of {args.repeats} runs (s): "
-          + ", ".join(f"{k if k == 'direct' else f'{k} worker'}: {med[k]:.2f} "
-                      f"({min(times[k]):.2f}-{max(times[k]):.2f})" for k in times))
-    print(f"trials per minute: direct {rate['direct']:.1f}, 1 worker {rate[1]:.1f}, "
-          f"2 workers {rate[2]:.1f}; 2 / 1 workers = {rate[2] / rate[1]:.2f}x "
-          f"(target >= 1.7x: {'met' if rate[2] / rate[1] >= 1.7 else 'MISSED'})")
-    print(f"per trial: direct {1000 * med['direct'] / n:.0f} ms, 1 worker {1000 * med[1] / n:.0f} "
-          f"ms; overhead {1000 * (med[1] - med['direct']) / n:.0f} ms per trial "
-          f"({100 * (med[1] / med['direct'] - 1):.1f} %)")
+    print(
+        f"{n} analysis trials, batch {spec.batch}, median of {args.repeats} runs (s): "
+        + ", ".join(
+            f"{k if k == 'direct' else f'{k} worker'}: {med[k]:.2f} "
+            f"({min(times[k]):.2f}-{max(times[k]):.2f})"
+            for k in times
+        )
+    )
+    print(
+        f"trials per minute: direct {rate['direct']:.1f}, 1 worker {rate[1]:.1f}, "
+        f"2 workers {rate[2]:.1f}; 2 / 1 workers = {rate[2] / rate[1]:.2f}x "
+        f"(target >= 1.7x: {'met' if rate[2] / rate[1] >= 1.7 else 'MISSED'})"
+    )
+    print(
+        f"per trial: direct {1000 * med['direct'] / n:.0f} ms, 1 worker {1000 * med[1] / n:.0f} "
+        f"ms; overhead {1000 * (med[1] - med['direct']) / n:.0f} ms per trial "
+        f"({100 * (med[1] / med['direct'] - 1):.1f} %)"
+    )
     b1, b2 = statistics.median(busy[1]), statistics.median(busy[2])
-    print(f"a trial on its worker: {1000 * b1:.0f} ms alone, {1000 * b2:.0f} ms beside a second "
-          f"worker ({b2 / b1:.2f}x: 1.0 when the two cores are free); load average "
-          f"{load_before:.1f} before, {os.getloadavg()[0]:.1f} after")
+    print(
+        f"a trial on its worker: {1000 * b1:.0f} ms alone, {1000 * b2:.0f} ms beside a second "
+        f"worker ({b2 / b1:.2f}x: 1.0 when the two cores are free); load average "
+        f"{load_before:.1f} before, {os.getloadavg()[0]:.1f} after"
+    )
     return 0
 
 

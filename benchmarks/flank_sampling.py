@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.params import load_params
+from rollerworm.geometry.rules import resolve
 
 SAMPLE = Path(__file__).resolve().parent.parent / "samples" / "paper-a75-z20.toml"
 
@@ -44,12 +44,16 @@ def main() -> None:
     med_p, runs_p = _time(points)
     med_t, _ = _time(trig)
     med_n, _ = _time(normals)
-    print(f"flank points : {n:,} points, median {med_p:.3f} s over {len(runs_p)} runs "
-          f"(min {min(runs_p):.3f}, max {max(runs_p):.3f}); target < 0.5 s: "
-          f"{'met' if med_p < 0.5 else 'MISSED'}")
+    print(
+        f"flank points : {n:,} points, median {med_p:.3f} s over {len(runs_p)} runs "
+        f"(min {min(runs_p):.3f}, max {max(runs_p):.3f}); target < 0.5 s: "
+        f"{'met' if med_p < 0.5 else 'MISSED'}"
+    )
     print(f"flank normals: {n:,} normals, median {med_n:.3f} s")
-    print(f"baseline     : 4 trig arrays of {n:,}, median {med_t:.3f} s; "
-          f"points/baseline = {med_p / med_t:.1f}x")
+    print(
+        f"baseline     : 4 trig arrays of {n:,}, median {med_t:.3f} s; "
+        f"points/baseline = {med_p / med_t:.1f}x"
+    )
 
 
 if __name__ == "__main__":

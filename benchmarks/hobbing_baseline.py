@@ -29,10 +29,10 @@ import numpy as np
 import trimesh
 
 from rollerworm.geometry.design import Design
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.envelope import FLANKS
 from rollerworm.geometry.meshing import active_mask, reach_angle
 from rollerworm.geometry.params import load_params
+from rollerworm.geometry.rules import resolve
 
 SAMPLE = Path(__file__).resolve().parents[1] / "samples" / "paper-a75-z20.toml"
 
@@ -48,8 +48,9 @@ def _affine(design: Design, phi1: float, phi2: float) -> np.ndarray:
     return np.column_stack([pts[1] - pts[0], pts[2] - pts[0], pts[3] - pts[0], pts[0]])
 
 
-def _cutter_list(design: Design, n_positions: int, segments: int, phase: float,
-                 z_range: tuple | None = None) -> list:
+def _cutter_list(
+    design: Design, n_positions: int, segments: int, phase: float, z_range: tuple | None = None
+) -> list:
     """The placed cutter solids; with ``z_range``, only those whose box meets that z slab."""
     reach = reach_angle(design)
     # polygon vertices at R / cos(pi/n): the polygon contains the true cylinder
@@ -72,12 +73,14 @@ def _cutter_list(design: Design, n_positions: int, segments: int, phase: float,
 
 
 def _cutters(design: Design, n_positions: int, segments: int, phase: float) -> m3d.Manifold:
-    return m3d.Manifold.batch_boolean(_cutter_list(design, n_positions, segments, phase),
-                                      m3d.OpType.Add)
+    return m3d.Manifold.batch_boolean(
+        _cutter_list(design, n_positions, segments, phase), m3d.OpType.Add
+    )
 
 
-def hobbed_worm(design: Design, n_positions: int = 1440, segments: int = 128,
-                tolerance: float = 0.002) -> m3d.Manifold:
+def hobbed_worm(
+    design: Design, n_positions: int = 1440, segments: int = 128, tolerance: float = 0.002
+) -> m3d.Manifold:
     """Worm of ``design`` cut from the blank by the roller at ``n_positions`` positions.
 
     Args:
@@ -110,7 +113,8 @@ def hobbed_worm(design: Design, n_positions: int = 1440, segments: int = 128,
         cut = m3d.Manifold.batch_boolean(
             _cutter_list(design, n_positions, segments, 0.0, (z0, z0 + half))
             + _cutter_list(design, n_positions, segments, relieve, (z0, z0 + half)),
-            m3d.OpType.Add)
+            m3d.OpType.Add,
+        )
         sections.append(sec - cut)
     return m3d.Manifold.batch_boolean(sections + [core], m3d.OpType.Add)
 
@@ -118,12 +122,14 @@ def hobbed_worm(design: Design, n_positions: int = 1440, segments: int = 128,
 def to_trimesh(worm: m3d.Manifold) -> trimesh.Trimesh:
     """manifold3d solid -> trimesh (no processing)."""
     mesh = worm.to_mesh()
-    return trimesh.Trimesh(np.asarray(mesh.vert_properties)[:, :3], np.asarray(mesh.tri_verts),
-                           process=False)
+    return trimesh.Trimesh(
+        np.asarray(mesh.vert_properties)[:, :3], np.asarray(mesh.tri_verts), process=False
+    )
 
 
-def flank_deviation(design: Design, mesh: trimesh.Trimesh, n_u: int = 25, n_phi: int = 400,
-                    k: int = 16) -> dict:
+def flank_deviation(
+    design: Design, mesh: trimesh.Trimesh, n_u: int = 25, n_phi: int = 400, k: int = 16
+) -> dict:
     """Signed distance of analytic flank points (eq. 22, working zone) to the mesh surface.
 
     The sign is positive where the mesh lies deeper in the worm material than the analytic
@@ -153,8 +159,11 @@ def flank_deviation(design: Design, mesh: trimesh.Trimesh, n_u: int = 25, n_phi:
         d = np.linalg.norm(cp - pts[:, None], axis=-1)
         best = cp[np.arange(len(pts)), d.argmin(1)]
         signed = np.einsum("ij,ij->i", best - pts, nrm)
-        out[flank] = {"max_abs": float(np.abs(signed).max()), "min": float(signed.min()),
-                      "max": float(signed.max())}
+        out[flank] = {
+            "max_abs": float(np.abs(signed).max()),
+            "min": float(signed.min()),
+            "max": float(signed.max()),
+        }
     return out
 
 
@@ -170,9 +179,13 @@ def main(argv: list[str] | None = None) -> int:
         dt = time.perf_counter() - t0
         dev = flank_deviation(design, mesh)
         worst = max(v["max_abs"] for v in dev.values())
-        print(f"{'hobbing N=' + str(n):>16s} {dt:8.2f} {len(mesh.faces):10d} {worst * 1e3:13.2f}  "
-              + "  ".join(f"flank {f} [{v['min'] * 1e3:+.2f}, {v['max'] * 1e3:+.2f}] um"
-                          for f, v in dev.items()))
+        print(
+            f"{'hobbing N=' + str(n):>16s} {dt:8.2f} {len(mesh.faces):10d} {worst * 1e3:13.2f}  "
+            + "  ".join(
+                f"flank {f} [{v['min'] * 1e3:+.2f}, {v['max'] * 1e3:+.2f}] um"
+                for f, v in dev.items()
+            )
+        )
     from rollerworm.cad import audit
     from rollerworm.cad.worm import build_worm
 
@@ -181,8 +194,10 @@ def main(argv: list[str] | None = None) -> int:
     dt = time.perf_counter() - t0
     # the B-rep is exact to its faces: distance of 2000 random analytic points per flank
     worst = audit.max_flank_deviation(design, shape, 2000, seed=0)
-    print(f"{'rollerworm B-rep':>16s} {dt:8.2f} {'-':>10s} {worst * 1e3:13.4f}  "
-          "(faces, not a mesh; its STL error is the --stl-tolerance chosen)")
+    print(
+        f"{'rollerworm B-rep':>16s} {dt:8.2f} {'-':>10s} {worst * 1e3:13.4f}  "
+        "(faces, not a mesh; its STL error is the --stl-tolerance chosen)"
+    )
     return 0
 
 

@@ -26,8 +26,8 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     args = parser.parse_args()
 
-    import rollerworm.pipelines.load  # noqa: F401  (the pipeline and its writers)
     import rollerworm.figures.load  # noqa: F401  (matplotlib)
+    import rollerworm.pipelines.load  # noqa: F401  (the pipeline and its writers)
     from rollerworm.cli import main as cli
     from rollerworm.geometry.params import load_params
     from rollerworm.geometry.rules import resolve
@@ -38,8 +38,22 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.repeats):
             start = time.perf_counter()
-            assert cli(["load", str(SAMPLE), "--torque", "100", "--speed", "300", "--out",
-                        f"{tmp}/{k}", "--quiet"]) == 0
+            assert (
+                cli(
+                    [
+                        "load",
+                        str(SAMPLE),
+                        "--torque",
+                        "100",
+                        "--speed",
+                        "300",
+                        "--out",
+                        f"{tmp}/{k}",
+                        "--quiet",
+                    ]
+                )
+                == 0
+            )
             command.append(time.perf_counter() - start)
             start = time.perf_counter()
             load_analysis(design, 100.0, 300.0)
@@ -47,11 +61,15 @@ def main() -> None:
             start = time.perf_counter()
             load_analysis(design, 100.0, 300.0, errors={"centre_distance": 0.02})
             with_error.append(time.perf_counter() - start)
-    for label, times in (("rollerworm load (command, files written)", command),
-                         ("load_analysis alone", analysis),
-                         ("load_analysis, centre_distance=0.02", with_error)):
-        print(f"{label}: median {statistics.median(times):.3f} s of {len(times)} "
-              f"(min {min(times):.3f}, max {max(times):.3f})")
+    for label, times in (
+        ("rollerworm load (command, files written)", command),
+        ("load_analysis alone", analysis),
+        ("load_analysis, centre_distance=0.02", with_error),
+    ):
+        print(
+            f"{label}: median {statistics.median(times):.3f} s of {len(times)} "
+            f"(min {min(times):.3f}, max {max(times):.3f})"
+        )
     print(f"target: command <= 3 s -> {'met' if statistics.median(command) <= 3 else 'missed'}")
 
 

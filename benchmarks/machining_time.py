@@ -42,19 +42,33 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--design", default=str(SAMPLE))
     args = parser.parse_args()
-    runs = [json.loads(subprocess.run([sys.executable, "-c", _CHILD, args.design], check=True,
-                                      capture_output=True, text=True).stdout)
-            for _ in range(args.repeats)]
+    runs = [
+        json.loads(
+            subprocess.run(
+                [sys.executable, "-c", _CHILD, args.design],
+                check=True,
+                capture_output=True,
+                text=True,
+            ).stdout
+        )
+        for _ in range(args.repeats)
+    ]
     r = runs[0]
-    for key, what in (("seconds", "design file to program text"),
-                      ("resolve", "of which resolving the design (rollerworm.resolve)"),
-                      ("program", "of which planning and writing the program")):
+    for key, what in (
+        ("seconds", "design file to program text"),
+        ("resolve", "of which resolving the design (rollerworm.resolve)"),
+        ("program", "of which planning and writing the program"),
+    ):
         times = sorted(run[key] for run in runs)
-        print(f"{what}: {statistics.median(times):.3f} s (median of {len(times)}, "
-              f"runs {times[0]:.3f}-{times[-1]:.3f} s)")
+        print(
+            f"{what}: {statistics.median(times):.3f} s (median of {len(times)}, "
+            f"runs {times[0]:.3f}-{times[-1]:.3f} s)"
+        )
     print(f"target: the sample's program <= 1 s after import ({Path(args.design).name})")
-    print(f"program: {r['passes']} passes, {r['points']} points, {r['bytes']} bytes; "
-          f"estimated cycle time {r['cycle_min']:.1f} min")
+    print(
+        f"program: {r['passes']} passes, {r['points']} points, {r['bytes']} bytes; "
+        f"estimated cycle time {r['cycle_min']:.1f} min"
+    )
 
 
 if __name__ == "__main__":

@@ -44,30 +44,43 @@ def peak_rss(cmd: list[str], cwd=None) -> dict:
     The probe isolates the measurement: ``RUSAGE_CHILDREN`` of this process would carry the
     largest child seen so far over to later runs.
     """
-    out = subprocess.run([sys.executable, "-c", _PROBE, *cmd], capture_output=True,
-                         text=True, check=True, cwd=cwd)
+    out = subprocess.run(
+        [sys.executable, "-c", _PROBE, *cmd], capture_output=True, text=True, check=True, cwd=cwd
+    )
     return json.loads(out.stdout)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("config", nargs="?", default=str(SAMPLE),
-                        type=lambda p: str(Path(p).resolve()))
+    parser.add_argument(
+        "config", nargs="?", default=str(SAMPLE), type=lambda p: str(Path(p).resolve())
+    )
     parser.add_argument("--runs", type=int, default=3)
-    parser.add_argument("--baseline", metavar="PYTHON", default=None,
-                        help="interpreter running the old code, measured interleaved")
+    parser.add_argument(
+        "--baseline",
+        metavar="PYTHON",
+        default=None,
+        help="interpreter running the old code, measured interleaved",
+    )
     args = parser.parse_args()
-    codes = {"new": sys.executable} if args.baseline is None else {
-        "old": args.baseline, "new": sys.executable}
+    codes = (
+        {"new": sys.executable}
+        if args.baseline is None
+        else {"old": args.baseline, "new": sys.executable}
+    )
     with tempfile.TemporaryDirectory() as tmp:
+
         def cases(python):
             cli = [python, "-m", "rollerworm.cli"]
-            return {"rollerworm build --quiet": [*cli, "build", args.config, "--out", tmp,
-                                                 "--quiet"],
-                    "rollerworm check --quiet (360 steps)": [*cli, "check", args.config,
-                                                             "--quiet"]}
-        base = [peak_rss([sys.executable, "-c", "import cadquery"])["peak_mib"]
-                for _ in range(args.runs)]
+            return {
+                "rollerworm build --quiet": [*cli, "build", args.config, "--out", tmp, "--quiet"],
+                "rollerworm check --quiet (360 steps)": [*cli, "check", args.config, "--quiet"],
+            }
+
+        base = [
+            peak_rss([sys.executable, "-c", "import cadquery"])["peak_mib"]
+            for _ in range(args.runs)
+        ]
         medians = {}
         for name in cases(sys.executable):
             runs = {label: [] for label in codes}
@@ -76,21 +89,28 @@ def main() -> int:
                     # in tmp: from the repository, ``-m`` would import its rollerworm/ folder
                     runs[label].append(peak_rss(cases(python)[name], cwd=tmp))
                     if runs[label][-1]["code"] not in (0, 1):  # check exits 1 on a failure
-                        print(f"{name} ({label}): exit code {runs[label][-1]['code']}",
-                              file=sys.stderr)
+                        print(
+                            f"{name} ({label}): exit code {runs[label][-1]['code']}",
+                            file=sys.stderr,
+                        )
                         return 2
             for label, rs in runs.items():
                 medians[name, label] = statistics.median(r["peak_mib"] for r in rs)
                 peaks = ", ".join(f"{r['peak_mib']:.0f}" for r in rs)
                 secs = statistics.median(r["seconds"] for r in rs)
-                print(f"{name:38s} {label}: peak RSS median {medians[name, label]:7.1f} MiB "
-                      f"(runs {peaks} MiB; {secs:.1f} s)", flush=True)
+                print(
+                    f"{name:38s} {label}: peak RSS median {medians[name, label]:7.1f} MiB "
+                    f"(runs {peaks} MiB; {secs:.1f} s)",
+                    flush=True,
+                )
     base = statistics.median(base)
     label = 'python -c "import cadquery"'
     print(f"{label:38s}      peak RSS median {base:7.1f} MiB")
     for (name, label), value in medians.items():
-        line = (f"{name:38s} {label}: {value - base:+7.1f} MiB over the cadquery import "
-                f"baseline ({value / base:.2f}x)")
+        line = (
+            f"{name:38s} {label}: {value - base:+7.1f} MiB over the cadquery import "
+            f"baseline ({value / base:.2f}x)"
+        )
         if label == "new" and (name, "old") in medians:
             line += f"; new / old {value / medians[name, 'old']:.2f}"
         print(line)

@@ -21,8 +21,15 @@ CASES = {
     "python -c pass": [sys.executable, "-c", "pass"],
     "rollerworm --help": [sys.executable, "-m", "rollerworm.cli", "--help"],
     "rollerworm info": [sys.executable, "-m", "rollerworm.cli", "info", SAMPLE],
-    "rollerworm info (bad --set)": [sys.executable, "-m", "rollerworm.cli", "info", SAMPLE,
-                                    "--set", "roller_radius=12"],
+    "rollerworm info (bad --set)": [
+        sys.executable,
+        "-m",
+        "rollerworm.cli",
+        "info",
+        SAMPLE,
+        "--set",
+        "roller_radius=12",
+    ],
 }
 
 
@@ -39,8 +46,10 @@ def main() -> int:
     base = statistics.median(runs["python -c pass"])
     for name, times in runs.items():
         med = statistics.median(times)
-        print(f"{name:28s} median {med:.3f} s ({min(times):.3f}-{max(times):.3f}), "
-              f"{med - base:+.3f} s over the bare interpreter")
+        print(
+            f"{name:28s} median {med:.3f} s ({min(times):.3f}-{max(times):.3f}), "
+            f"{med - base:+.3f} s over the bare interpreter"
+        )
     info = statistics.median(runs["rollerworm info"])
     print(f"info target < 1 s: {'met' if info < 1 else 'MISSED'} ({info:.3f} s)")
     return 0

@@ -35,12 +35,27 @@ def main() -> int:
     study, info = [], []
     for _ in range(args.repeats):  # interleaved, so a load change hits both alike
         with tempfile.TemporaryDirectory() as out:
-            study.append(_run(["sweep", str(SAMPLE), "--param", "roller_radius",
-                               "--values", "5:11:1", "--out", out, "--quiet"]))
+            study.append(
+                _run(
+                    [
+                        "sweep",
+                        str(SAMPLE),
+                        "--param",
+                        "roller_radius",
+                        "--values",
+                        "5:11:1",
+                        "--out",
+                        out,
+                        "--quiet",
+                    ]
+                )
+            )
         info.append(_run(["info", str(SAMPLE)]))
     s, i = statistics.median(study), statistics.median(info)
-    print(f"sweep roller_radius 5:11:1 : median {s:.2f} s over {len(study)} runs "
-          f"({min(study):.2f}-{max(study):.2f}); target < 10 s: {'met' if s < 10 else 'MISSED'}")
+    print(
+        f"sweep roller_radius 5:11:1 : median {s:.2f} s over {len(study)} runs "
+        f"({min(study):.2f}-{max(study):.2f}); target < 10 s: {'met' if s < 10 else 'MISSED'}"
+    )
     print(f"info (baseline)            : median {i:.2f} s; sweep/info = {s / i:.1f}x")
     return 0
 

@@ -22,8 +22,12 @@ from OCP.Quantity import Quantity_Color, Quantity_ColorRGBA, Quantity_TypeOfColo
 from ..geometry.design import Design
 
 # sRGB, 0..1, by part kind
-COLOURS = {"worm": (0.55, 0.6, 0.68), "disk": (0.25, 0.45, 0.7),
-           "roller": (0.9, 0.55, 0.15), "pin": (0.75, 0.75, 0.75)}
+COLOURS = {
+    "worm": (0.55, 0.6, 0.68),
+    "disk": (0.25, 0.45, 0.7),
+    "roller": (0.9, 0.55, 0.15),
+    "pin": (0.75, 0.75, 0.75),
+}
 _OTHER = (0.7, 0.7, 0.7)  # sRGB of a part of no known kind
 
 
@@ -67,7 +71,10 @@ def wheel_placement(design: Design, phi1: float) -> gp_Trsf:
 
 
 def part_kind(name: str) -> str:
-    """The kind of a named part (``worm``, ``disk``, ``roller``, ``pin``): ``roller_01`` -> ``roller``."""
+    """The kind of a named part (``worm``, ``disk``, ``roller``, ``pin``).
+
+    ``roller_01`` -> ``roller``.
+    """
     return name.split("_")[0]
 
 
@@ -78,8 +85,9 @@ def part_rgb(name: str) -> tuple[float, float, float]:
 
 def part_colour(name: str) -> Quantity_ColorRGBA:
     """The colour of a named part as OCCT stores it (:func:`part_rgb` read as sRGB, opaque)."""
-    return Quantity_ColorRGBA(Quantity_Color(*part_rgb(name), Quantity_TypeOfColor.Quantity_TOC_sRGB),
-                              1.0)
+    return Quantity_ColorRGBA(
+        Quantity_Color(*part_rgb(name), Quantity_TypeOfColor.Quantity_TOC_sRGB), 1.0
+    )
 
 
 def part_linear_rgb(name: str) -> tuple[float, float, float]:
@@ -104,9 +112,13 @@ def wheel_tree(wheel_parts) -> Node:
 
 def drive_tree(design: Design, worm_shape, wheel_parts, phi1: float) -> Node:
     """Worm and wheel placed in the worm fixed frame Sn at worm angle ``phi1`` (rad)."""
-    return Node("drive", children=(
-        Node("worm", worm_shape, placement=worm_placement(phi1)),
-        replace(wheel_tree(wheel_parts), placement=wheel_placement(design, phi1))))
+    return Node(
+        "drive",
+        children=(
+            Node("worm", worm_shape, placement=worm_placement(phi1)),
+            replace(wheel_tree(wheel_parts), placement=wheel_placement(design, phi1)),
+        ),
+    )
 
 
 def tree_of(assembly) -> Node:
@@ -118,8 +130,12 @@ def tree_of(assembly) -> Node:
     if assembly.obj is not None and assembly.children:
         raise ValueError(f"assembly node {assembly.name!r} holds a shape and children")
     shape = None if assembly.obj is None else assembly.obj.wrapped
-    return Node(assembly.name, shape, tuple(tree_of(c) for c in assembly.children),
-                assembly.loc.wrapped.Transformation())
+    return Node(
+        assembly.name,
+        shape,
+        tuple(tree_of(c) for c in assembly.children),
+        assembly.loc.wrapped.Transformation(),
+    )
 
 
 def to_cadquery(node: Node):
@@ -130,8 +146,12 @@ def to_cadquery(node: Node):
     for child in node.children:
         loc = cq.Location(child.placement) if child.placement is not None else None
         if child.shape is not None:
-            assy.add(cq.Solid(child.shape), name=child.name, color=cq.Color(*part_rgb(child.name)),
-                     loc=loc)
+            assy.add(
+                cq.Solid(child.shape),
+                name=child.name,
+                color=cq.Color(*part_rgb(child.name)),
+                loc=loc,
+            )
         else:
             assy.add(to_cadquery(child), name=child.name, loc=loc)
     return assy

@@ -9,20 +9,20 @@ random-design script and the tests.
 from __future__ import annotations
 
 import tempfile
-from typing import Any
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from OCP.Bnd import Bnd_Box
 from OCP.BOPAlgo import BOPAlgo_CheckerSI
 from OCP.BRep import BRep_Tool
 from OCP.BRepBndLib import BRepBndLib
-from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+from OCP.BRepCheck import BRepCheck_Analyzer
+from OCP.BRepExtrema import BRepExtrema_DistShapeShape
 from OCP.BRepTools import BRepTools
 from OCP.BRepTopAdaptor import BRepTopAdaptor_FClass2d
-from OCP.BRepExtrema import BRepExtrema_DistShapeShape
 from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.gp import gp_Pnt, gp_Pnt2d
 from OCP.TopAbs import TopAbs_FACE, TopAbs_IN, TopAbs_ON, TopAbs_SOLID
@@ -31,10 +31,11 @@ from OCP.TopTools import TopTools_ListOfShape
 
 from ..geometry.design import Design
 from ..geometry.flank_samples import random_flank_points
+from ..geometry.triangles import float32_welded, mesh_volume, open_edge_count
 from . import step_io
 from . import surfaces as sf
-from ..geometry.triangles import float32_welded, mesh_volume, open_edge_count
 from .tessellation import tessellate
+
 
 def is_valid(shape) -> bool:
     """BRepCheck_Analyzer verdict."""
@@ -77,8 +78,10 @@ def distances_to_faces(shape, points: np.ndarray, box_margin: float = 0.05) -> n
     boxes = np.array(box_list)
     points = np.asarray(points, dtype=float)
     # candidate faces of every point at once: (points, faces) inside the grown boxes
-    near = np.all((points[:, None, :] >= boxes[None, :, :3])
-                  & (points[:, None, :] <= boxes[None, :, 3:]), axis=-1)
+    near = np.all(
+        (points[:, None, :] >= boxes[None, :, :3]) & (points[:, None, :] <= boxes[None, :, 3:]),
+        axis=-1,
+    )
     projectors = {}
 
     def projector(k):
@@ -185,15 +188,25 @@ class WormAudit:
     def figures(self) -> dict:
         """The measured values as a flat, JSON-ready dict (no triangulation)."""
         out = {k: v for k, v in self.__dict__.items() if k not in ("triangulation", "failures")}
-        out.update(step_volume_bound_mm3=self.step_volume_bound_mm3,
-                   stl_volume_bound_mm3=self.stl_volume_bound_mm3,
-                   passed=self.passed, failures=list(self.failures))
+        out.update(
+            step_volume_bound_mm3=self.step_volume_bound_mm3,
+            stl_volume_bound_mm3=self.stl_volume_bound_mm3,
+            passed=self.passed,
+            failures=list(self.failures),
+        )
         return out
 
 
-def audit_worm(design: Design, shape, *, flank_points: int = 1000, seed: int = 0,
-               step: bool | str | Path = False, stl_tolerance: float | None = None,
-               self_intersection: bool = False) -> WormAudit:
+def audit_worm(
+    design: Design,
+    shape,
+    *,
+    flank_points: int = 1000,
+    seed: int = 0,
+    step: bool | str | Path = False,
+    stl_tolerance: float | None = None,
+    self_intersection: bool = False,
+) -> WormAudit:
     """Measure a worm B-rep against every soundness criterion.
 
     Criteria: exactly one solid; BRepCheck valid; the flank within :data:`MAX_DEVIATION_MM` of
@@ -223,8 +236,14 @@ def audit_worm(design: Design, shape, *, flank_points: int = 1000, seed: int = 0
     if not valid:
         failures.append("BRepCheck finds the shape invalid")
     volume, area = sf.volume(shape), sf.area(shape)
-    out: dict[str, Any] = dict(solids=solids, valid=valid, max_tolerance_mm=sf.max_tolerance(shape),
-               volume_mm3=volume, area_mm2=area, face_count=sf.face_count(shape))
+    out: dict[str, Any] = dict(
+        solids=solids,
+        valid=valid,
+        max_tolerance_mm=sf.max_tolerance(shape),
+        volume_mm3=volume,
+        area_mm2=area,
+        face_count=sf.face_count(shape),
+    )
     pts, _ = random_flank_points(design, flank_points, seed)
     dev = out["max_flank_deviation_mm"] = float(distances_to_faces(shape, pts).max())
     out["flank_points"] = len(pts)
@@ -240,22 +259,30 @@ def audit_worm(design: Design, shape, *, flank_points: int = 1000, seed: int = 0
         out["step_volume_mm3"] = step_io.volume_of(back)
         bound = STEP_SHIFT_MM * area
         if len(back) != 1 or not abs(out["step_volume_mm3"] - volume) <= bound:
-            failures.append(f"STEP round trip: {len(back)} solids, volume "
-                            f"{out['step_volume_mm3']:.6g} vs {volume:.6g} mm^3, more than "
-                            f"{STEP_SHIFT_MM:g} mm x area = {bound:.4g} mm^3 apart")
+            failures.append(
+                f"STEP round trip: {len(back)} solids, volume "
+                f"{out['step_volume_mm3']:.6g} vs {volume:.6g} mm^3, more than "
+                f"{STEP_SHIFT_MM:g} mm x area = {bound:.4g} mm^3 apart"
+            )
     if stl_tolerance is not None:
         v, t = tessellate(shape, stl_tolerance)
         # as the STL file stores it (float32 corners) and a reader welds it back
         v32, t32 = float32_welded(v, t)
-        out.update(stl_tolerance_mm=stl_tolerance, stl_triangles=int(len(t)),
-                   stl_open_edges=open_edge_count(t32),
-                   stl_volume_mm3=mesh_volume(v32.astype(float), t32), triangulation=(v, t))
+        out.update(
+            stl_tolerance_mm=stl_tolerance,
+            stl_triangles=int(len(t)),
+            stl_open_edges=open_edge_count(t32),
+            stl_volume_mm3=mesh_volume(v32.astype(float), t32),
+            triangulation=(v, t),
+        )
         if out["stl_open_edges"]:
             failures.append(f"STL not watertight: {out['stl_open_edges']} open edges")
         bound = stl_tolerance * area
         if not abs(out["stl_volume_mm3"] - volume) <= bound:
-            failures.append(f"STL volume {out['stl_volume_mm3']:.6g} vs B-rep {volume:.6g} mm^3, "
-                            f"more than deflection x area = {bound:.4g} mm^3 apart")
+            failures.append(
+                f"STL volume {out['stl_volume_mm3']:.6g} vs B-rep {volume:.6g} mm^3, "
+                f"more than deflection x area = {bound:.4g} mm^3 apart"
+            )
     if self_intersection:
         out["self_intersects"] = self_intersects(shape)
         if out["self_intersects"]:

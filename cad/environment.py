@@ -38,9 +38,14 @@ def ocp_problem(path: list[str] | None = None) -> str | None:
     if not overwritten:
         return None
     other = _dist("cadquery-ocp-novtk", path)
-    culprit = (f"cadquery-ocp-novtk {other.version} (build123d's OCP, build123d issue #1337)"
-               if other is not None else "another package")
-    return (f"the OCP of cadquery-ocp {ocp.version} was overwritten by {culprit}, so cadquery "
-            f"cannot load; repair: pip uninstall -y cadquery-ocp-novtk && pip install "
-            f"--force-reinstall --no-deps cadquery-ocp=={ocp.version} && pip install "
-            f"./{SHIM} (from rollerworm's repository; it lets build123d use cadquery-ocp)")
+    culprit = (
+        f"cadquery-ocp-novtk {other.version} (build123d's OCP, build123d issue #1337)"
+        if other is not None
+        else "another package"
+    )
+    return (
+        f"the OCP of cadquery-ocp {ocp.version} was overwritten by {culprit}, so cadquery "
+        f"cannot load; repair: pip uninstall -y cadquery-ocp-novtk && pip install "
+        f"--force-reinstall --no-deps cadquery-ocp=={ocp.version} && pip install "
+        f"./{SHIM} (from rollerworm's repository; it lets build123d use cadquery-ocp)"
+    )

@@ -14,10 +14,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry.design import Design
-from ..geometry.rules import resolve
 from ..geometry.params import DriveParams
-from .assembly import (Node, drive_assembly, drive_tree, matrix, wheel_assembly, wheel_placement,
-                       wheel_tree, worm_placement)
+from ..geometry.rules import resolve
+from .assembly import (
+    Node,
+    drive_assembly,
+    drive_tree,
+    matrix,
+    wheel_assembly,
+    wheel_placement,
+    wheel_tree,
+    worm_placement,
+)
 from .wheel import WheelParts, build_wheel
 from .worm import WormSolid, build_worm
 
@@ -64,15 +72,17 @@ class DriveModel:
 
     @property
     def assembly_tree(self) -> Node:
-        """:attr:`assembly` as a plain OCP assembly tree (what ``assembly.step`` is written from)."""
+        """:attr:`assembly` as a plain OCP assembly tree (``assembly.step`` is written from it)."""
         return drive_tree(self.design, self.worm_solid.shape, self.wheel_parts, self.phi1)
 
     @property
     def placements(self) -> dict[str, np.ndarray]:
         """4x4 matrices (mm, column vectors) placing ``worm`` (S1 -> Sn) and ``wheel``
         (S2 -> Sn) in the assembly at ``phi1``."""
-        return {"worm": matrix(worm_placement(self.phi1)),
-                "wheel": matrix(wheel_placement(self.design, self.phi1))}
+        return {
+            "worm": matrix(worm_placement(self.phi1)),
+            "wheel": matrix(wheel_placement(self.design, self.phi1)),
+        }
 
     def to_build123d(self) -> dict:
         """The parts as build123d objects (build123d is imported only here).
@@ -109,6 +119,5 @@ def build(params_or_design: DriveParams | Design, phi1_deg: float = 0.0) -> Driv
     Raises:
         DesignError: Invalid parameters or a design whose solids cannot be built.
     """
-    design = (params_or_design if isinstance(params_or_design, Design)
-              else resolve(params_or_design))
+    design = params_or_design if isinstance(params_or_design, Design) else resolve(params_or_design)
     return DriveModel(design, build_worm(design), build_wheel(design), math.radians(phi1_deg))

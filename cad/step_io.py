@@ -53,8 +53,9 @@ def write_assembly_step(path: str | Path, assembly) -> None:
     Raises:
         OSError: See :func:`write_step`.
     """
-    write_step(path, assembly_document(assembly if isinstance(assembly, Node)
-                                       else tree_of(assembly)))
+    write_step(
+        path, assembly_document(assembly if isinstance(assembly, Node) else tree_of(assembly))
+    )
 
 
 def part_document(shape, name: str) -> TDocStd_Document:
@@ -64,7 +65,8 @@ def part_document(shape, name: str) -> TDocStd_Document:
     label = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()).AddShape(shape, False)
     TDataStd_Name.Set_s(label, TCollection_ExtendedString(name))
     XCAFDoc_DocumentTool.ColorTool_s(doc.Main()).SetColor(
-        label, part_colour(name), XCAFDoc_ColorType.XCAFDoc_ColorSurf)
+        label, part_colour(name), XCAFDoc_ColorType.XCAFDoc_ColorSurf
+    )
     return doc
 
 
@@ -140,14 +142,17 @@ def write_step(path: str | Path, doc: TDocStd_Document) -> None:
         status = writer.Write(str(path))
     if status != IFSelect_ReturnStatus.IFSelect_RetDone:
         free = shutil.disk_usage(Path(path).resolve().parent).free
-        raise OSError(errno.EIO, f"the STEP writer failed ({status.name}) with "
-                                 f"{free / 1e6:.1f} MB free on its file system")
+        raise OSError(
+            errno.EIO,
+            f"the STEP writer failed ({status.name}) with "
+            f"{free / 1e6:.1f} MB free on its file system",
+        )
     if not step_complete(path):
         raise OSError(errno.EIO, "the STEP file is truncated (no END-ISO-10303-21;)")
 
 
 def step_complete(path: str | Path) -> bool:
-    """True if the file ends with the STEP trailer ``END-ISO-10303-21;`` (trailing blanks allowed)."""
+    """True if the file ends with the STEP trailer ``END-ISO-10303-21;`` (then blanks only)."""
     with open(path, "rb") as fh:
         size = fh.seek(0, os.SEEK_END)
         fh.seek(max(0, size - 256))

@@ -27,8 +27,8 @@ from OCP.BRepPrimAPI import (
     BRepPrimAPI_MakePrism,
     BRepPrimAPI_MakeRevol,
 )
-from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
 from OCP.GC import GC_MakeArcOfCircle
+from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
 from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pnt, gp_Trsf, gp_Vec
 from OCP.GProp import GProp_GProps
 from OCP.TColgp import TColgp_Array2OfPnt
@@ -92,8 +92,9 @@ def sew_solid(faces, tol: float = SEW_TOLERANCE):
         sew.Add(f)
     sew.Perform()
     if sew.NbFreeEdges() or sew.NbMultipleEdges():
-        raise RuntimeError(f"sewing left {sew.NbFreeEdges()} free and "
-                           f"{sew.NbMultipleEdges()} multiple edges")
+        raise RuntimeError(
+            f"sewing left {sew.NbFreeEdges()} free and {sew.NbMultipleEdges()} multiple edges"
+        )
     shells = subshapes(sew.SewedShape(), TopAbs_SHELL)
     if len(shells) != 1:
         raise RuntimeError(f"sewing gave {len(shells)} shells, expected 1")
@@ -115,8 +116,11 @@ def revolved(profile_rz) -> TopoDS_Shape:
 def tube_profile(r_out: float, r_in: float, z0: float, z1: float, chamfer: float) -> list:
     """(r, z) polygon (mm) of a (hollow) cylinder with both outer edges chamfered by ``chamfer``."""
     c = min(chamfer, 0.45 * (z1 - z0), 0.45 * (r_out - r_in))
-    outer = ([(r_out - c, z0), (r_out, z0 + c), (r_out, z1 - c), (r_out - c, z1)] if c > 0
-             else [(r_out, z0), (r_out, z1)])
+    outer = (
+        [(r_out - c, z0), (r_out, z0 + c), (r_out, z1 - c), (r_out - c, z1)]
+        if c > 0
+        else [(r_out, z0), (r_out, z1)]
+    )
     return [(r_in, z0)] + outer + [(r_in, z1)]
 
 
@@ -224,9 +228,11 @@ def area(shape) -> float:
 def max_tolerance(shape) -> float:
     """Largest vertex, edge or face tolerance of a shape, mm."""
     tol = 0.0
-    for kind, get in ((TopAbs_VERTEX, lambda s: BRep_Tool.Tolerance_s(TopoDS.Vertex_s(s))),
-                      (TopAbs_EDGE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Edge_s(s))),
-                      (TopAbs_FACE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Face_s(s)))):
+    for kind, get in (
+        (TopAbs_VERTEX, lambda s: BRep_Tool.Tolerance_s(TopoDS.Vertex_s(s))),
+        (TopAbs_EDGE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Edge_s(s))),
+        (TopAbs_FACE, lambda s: BRep_Tool.Tolerance_s(TopoDS.Face_s(s))),
+    ):
         for s in subshapes(shape, kind):
             tol = max(tol, get(s))
     return tol
@@ -251,13 +257,15 @@ def face_count(shape) -> int:
 
 # --- prisms for bore features (keyway, double-D flat, radial hole); mm, bore axis z ---
 
+
 def keyway_prism(bottom_radius: float, width: float, z0: float, z1: float) -> TopoDS_Shape:
     """Box of a keyway on ``+x`` (mm): from the z axis to ``x = bottom_radius``, ``|y| <= width/2``.
 
     Starting at the axis, it crosses the bore's void, so a cut leaves exactly the keyway.
     """
-    return BRepPrimAPI_MakeBox(gp_Pnt(0.0, -width / 2, z0),
-                               gp_Pnt(bottom_radius, width / 2, z1)).Shape()
+    return BRepPrimAPI_MakeBox(
+        gp_Pnt(0.0, -width / 2, z0), gp_Pnt(bottom_radius, width / 2, z1)
+    ).Shape()
 
 
 def cylinder_z(radius: float, z0: float, z1: float) -> TopoDS_Shape:
@@ -276,11 +284,17 @@ def double_d_prism(radius: float, half_width: float, z0: float, z1: float) -> To
     c, r = float(half_width), float(radius)
     s = (r * r - c * c) ** 0.5
     pts = [gp_Pnt(c, -s, z0), gp_Pnt(c, s, z0), gp_Pnt(-c, s, z0), gp_Pnt(-c, -s, z0)]
-    arcs = [GC_MakeArcOfCircle(pts[1], gp_Pnt(0, r, z0), pts[2]).Value(),
-            GC_MakeArcOfCircle(pts[3], gp_Pnt(0, -r, z0), pts[0]).Value()]
+    arcs = [
+        GC_MakeArcOfCircle(pts[1], gp_Pnt(0, r, z0), pts[2]).Value(),
+        GC_MakeArcOfCircle(pts[3], gp_Pnt(0, -r, z0), pts[0]).Value(),
+    ]
     wire = BRepBuilderAPI_MakeWire()
-    for edge in (BRepBuilderAPI_MakeEdge(pts[0], pts[1]), BRepBuilderAPI_MakeEdge(arcs[0]),
-                 BRepBuilderAPI_MakeEdge(pts[2], pts[3]), BRepBuilderAPI_MakeEdge(arcs[1])):
+    for edge in (
+        BRepBuilderAPI_MakeEdge(pts[0], pts[1]),
+        BRepBuilderAPI_MakeEdge(arcs[0]),
+        BRepBuilderAPI_MakeEdge(pts[2], pts[3]),
+        BRepBuilderAPI_MakeEdge(arcs[1]),
+    ):
         wire.Add(edge.Edge())
     face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
     return BRepPrimAPI_MakePrism(face, gp_Vec(0, 0, float(z1 - z0))).Shape()

@@ -27,8 +27,9 @@ from .surfaces import subshapes
 ANGULAR_DEFLECTION = 0.2
 
 
-def tessellate(shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTION,
-               parallel: bool = True):
+def tessellate(
+    shape, tolerance: float = 0.01, angular: float = ANGULAR_DEFLECTION, parallel: bool = True
+):
     """Triangulate a shape; vertices welded where faces share edge nodes.
 
     The triangles leave OCCT through its binary STL writer (one C++ loop; reading the nodes

@@ -50,26 +50,41 @@ def build_wheel(design: Design) -> WheelParts:
     """
     w = WheelLayout.of(design)
     face, back = w.u_max, w.back
-    disk_profile = [(w.bore_radius, face), (w.outer_radius, face), (w.outer_radius, back),
-                    (w.hub_radius, back), (w.hub_radius, back + w.thickness),
-                    (w.bore_radius, back + w.thickness)]
-    roller0 = sf.translated(sf.revolved(sf.tube_profile(w.R, w.pin_radius, w.u_min, w.u_max, 0.0)),
-                            (w.a, 0.0, 0.0))
-    pin0 = sf.translated(sf.revolved([(0.0, w.u_min), (w.pin_radius, w.u_min),
-                                      (w.pin_radius, back), (0.0, back)]), (w.a, 0.0, 0.0))
-    rollers = tuple(sf.rotated_z(roller0, w.roller_angle(j)) if j else roller0
-                    for j in range(w.z2))
+    disk_profile = [
+        (w.bore_radius, face),
+        (w.outer_radius, face),
+        (w.outer_radius, back),
+        (w.hub_radius, back),
+        (w.hub_radius, back + w.thickness),
+        (w.bore_radius, back + w.thickness),
+    ]
+    roller0 = sf.translated(
+        sf.revolved(sf.tube_profile(w.R, w.pin_radius, w.u_min, w.u_max, 0.0)), (w.a, 0.0, 0.0)
+    )
+    pin0 = sf.translated(
+        sf.revolved([(0.0, w.u_min), (w.pin_radius, w.u_min), (w.pin_radius, back), (0.0, back)]),
+        (w.a, 0.0, 0.0),
+    )
+    rollers = tuple(sf.rotated_z(roller0, w.roller_angle(j)) if j else roller0 for j in range(w.z2))
     pins = tuple(sf.rotated_z(pin0, w.roller_angle(j)) if j else pin0 for j in range(w.z2))
     keyway = mounting.wheel_feature(design)
-    holes = list(pins) if keyway is None else list(pins) + [
-        sf.keyway_prism(keyway.bottom_radius, keyway.width, face - 1.0, back + w.thickness + 1.0)]
-    disk = sf.single_solid(sf.boolean("cut", [sf.revolved(disk_profile)], holes),
-                           "the wheel disk")
+    holes = (
+        list(pins)
+        if keyway is None
+        else list(pins)
+        + [
+            sf.keyway_prism(
+                keyway.bottom_radius, keyway.width, face - 1.0, back + w.thickness + 1.0
+            )
+        ]
+    )
+    disk = sf.single_solid(sf.boolean("cut", [sf.revolved(disk_profile)], holes), "the wheel disk")
     return WheelParts(w, disk, rollers, pins)
 
 
-def wheel_meshes(parts: WheelParts, tolerance: float, angular: float = ANGULAR_DEFLECTION,
-                 parallel: bool = True) -> list[tuple[str, np.ndarray, np.ndarray]]:
+def wheel_meshes(
+    parts: WheelParts, tolerance: float, angular: float = ANGULAR_DEFLECTION, parallel: bool = True
+) -> list[tuple[str, np.ndarray, np.ndarray]]:
     """Triangle meshes of every wheel part in S2, in the order of :meth:`WheelParts.named`.
 
     The disk, roller 1 and pin 1 are tessellated; every other roller and pin is the mesh of
@@ -86,13 +101,16 @@ def wheel_meshes(parts: WheelParts, tolerance: float, angular: float = ANGULAR_D
         ``(name, vertices (n, 3), triangles (m, 3))`` per part, mm.
     """
     w = parts.layout
-    disk, roller, pin = (tessellate(s, tolerance, angular, parallel)
-                         for s in (parts.disk, parts.rollers[0], parts.pins[0]))
+    disk, roller, pin = (
+        tessellate(s, tolerance, angular, parallel)
+        for s in (parts.disk, parts.rollers[0], parts.pins[0])
+    )
 
     def turned(mesh, j):
         c, s = np.cos(w.roller_angle(j)), np.sin(w.roller_angle(j))
         return mesh[0] @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]).T, mesh[1]
 
-    meshes = ([disk] + [turned(roller, j) for j in range(w.z2)]
-              + [turned(pin, j) for j in range(w.z2)])
+    meshes = (
+        [disk] + [turned(roller, j) for j in range(w.z2)] + [turned(pin, j) for j in range(w.z2)]
+    )
     return [(name, v, t) for (name, _), (v, t) in zip(parts.named(), meshes, strict=True)]

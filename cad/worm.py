@@ -57,16 +57,19 @@ def groove_faces(groove: Groove) -> list:
     for band in groove.flanks:
         a, b = band["A"], band["B"]
         rows = band["bottom_rows"]
-        faces += [sf.bspline_face(a), sf.bspline_face(b),
-                  sf.bspline_face(sf.ruled_grid(a[-1], b[-1], N_S))]
+        faces += [
+            sf.bspline_face(a),
+            sf.bspline_face(b),
+            sf.bspline_face(sf.ruled_grid(a[-1], b[-1], N_S)),
+        ]
         # one bottom face per profile piece (rim, rounded kink, chord, ...): a face whose
         # curvature peaks run along its iso-lines tessellates into few triangles
-        faces += [sf.bspline_face(band["bottom"][r0:r1 + 1]) for r0, r1 in pairwise(rows)]
+        faces += [sf.bspline_face(band["bottom"][r0 : r1 + 1]) for r0, r1 in pairwise(rows)]
     first, last = groove.flanks[0], groove.flanks[-1]
     for band, j in ((first, 0), (last, -1)):
         cap = cap_grid(band["A"][:, j], band["B"][:, j], band["bottom"][:, j])
         rows = band["bottom_rows"]  # split like the bottom, so the cap edges match its faces
-        faces += [sf.bspline_face(cap[r0:r1 + 1]) for r0, r1 in pairwise(rows)]
+        faces += [sf.bspline_face(cap[r0 : r1 + 1]) for r0, r1 in pairwise(rows)]
     return faces
 
 
@@ -74,8 +77,9 @@ def _section(design: Design, z_range, offsets):
     """One worm section: its blank minus the grooves of every start, and the sampled groove."""
     groove = sample_groove(design, offsets, z_range)
     shell = sf.sew_solid(groove_faces(groove))
-    grooves = [shell] + [sf.rotated_z(shell, 2 * math.pi * k / design.z1)
-                         for k in range(1, design.z1)]
+    grooves = [shell] + [
+        sf.rotated_z(shell, 2 * math.pi * k / design.z1) for k in range(1, design.z1)
+    ]
     blank = _blank(design, z_range)
     # ONE tool, the compound of every start's groove: OCCT intersects the faces of different
     # arguments pairwise but not those within one, and the grooves of different starts never
@@ -97,8 +101,9 @@ def _section(design: Design, z_range, offsets):
 def _blank(design: Design, z_range: tuple[float, float]):
     """The turned blank of a section (``z_range``, mm): tip cylinder, chamfers, plain bore."""
     z0, z1 = z_range
-    return sf.revolved(sf.tube_profile(design.tip_radius, _turned_bore(design), z0, z1,
-                                       design.params.worm_chamfer))
+    return sf.revolved(
+        sf.tube_profile(design.tip_radius, _turned_bore(design), z0, z1, design.params.worm_chamfer)
+    )
 
 
 def _turned_bore(design: Design) -> float:
@@ -156,15 +161,21 @@ def build_worm(design: Design) -> WormSolid:
         feature = mounting.worm_feature(design)
         reach = feature.outer_radius if feature is not None else bore
         if reach >= neck - 0.1 * design.R:
-            what = (f" with its {feature.kind} (radius {reach:.2f} mm)"
-                    if feature is not None and reach > bore else "")
-            raise DesignError(f"worm_bore_diameter {2 * bore:g} mm{what} cuts through the neck "
-                              f"of the split worm (neck radius {neck:.2f} mm)",
-                              "worm_bore_diameter")
+            what = (
+                f" with its {feature.kind} (radius {reach:.2f} mm)"
+                if feature is not None and reach > bore
+                else ""
+            )
+            raise DesignError(
+                f"worm_bore_diameter {2 * bore:g} mm{what} cuts through the neck "
+                f"of the split worm (neck radius {neck:.2f} mm)",
+                "worm_bore_diameter",
+            )
         g = design.split_gap / 2
         overlap = min(1.0, g / 2)
-        neck_solid = sf.revolved(sf.tube_profile(neck, _turned_bore(design), -g - overlap,
-                                                 g + overlap, 0.0))
+        neck_solid = sf.revolved(
+            sf.tube_profile(neck, _turned_bore(design), -g - overlap, g + overlap, 0.0)
+        )
         shape = sf.boolean("fuse", [sections[0][0]], [sections[1][0], neck_solid])
     tools = bore_tools(design, -half - 1.0, half + 1.0)
     if tools:  # the bore feature: one more cut, after the grooves, on fresh arguments

@@ -47,7 +47,7 @@ class CandidateVertices:
     z: np.ndarray
 
     @classmethod
-    def of(cls, vertices: np.ndarray, geom: WheelLayout, tol: float) -> "CandidateVertices":
+    def of(cls, vertices: np.ndarray, geom: WheelLayout, tol: float) -> CandidateVertices:
         """Select the vertices (n, 3) of a worm mesh."""
         keep = np.hypot(vertices[:, 0], vertices[:, 1]) >= geom.u_min - tol
         v = vertices[keep]
@@ -77,8 +77,13 @@ class StepClearance:
     touching_z: np.ndarray
 
 
-def _wheel_coordinates(cand: CandidateVertices, design: Design, phi1: float,
-                       u_range: tuple[float, float], placement=None):
+def _wheel_coordinates(
+    cand: CandidateVertices,
+    design: Design,
+    phi1: float,
+    u_range: tuple[float, float],
+    placement=None,
+):
     """``(rho, beta, u, keep)``: the candidates ``keep`` whose ``u`` lies in ``u_range`` (mm),
     polar about the wheel axis. The worm is turned back by ``phi1`` (rad) as one rotation of
     ``(x, y)``: ``x_n = r cos(psi - phi1)``, ``u = r sin(psi - phi1)``."""
@@ -87,16 +92,24 @@ def _wheel_coordinates(cand: CandidateVertices, design: Design, phi1: float,
     u = cand.y * c - cand.x * s
     z_n = design.hand * cand.z
     if placement is not None:  # assembly errors: the vertices relative to the nominal wheel
-        x_n, u, z_n = np.moveaxis(placement.to_wheel(
-            np.stack([x_n, u, z_n + placement.dz], axis=-1)), -1, 0)
+        x_n, u, z_n = np.moveaxis(
+            placement.to_wheel(np.stack([x_n, u, z_n + placement.dz], axis=-1)), -1, 0
+        )
     keep = (u >= u_range[0]) & (u <= u_range[1])  # the rest is far from every wheel part
     x_m = design.a - x_n[keep]
     y_m = z_n[keep]
     return np.hypot(x_m, y_m), np.arctan2(y_m, x_m), u[keep], keep
 
 
-def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, phi1: float,
-                   phase: float, tol: float, placement=None) -> StepClearance:
+def step_clearance(
+    cand: CandidateVertices,
+    design: Design,
+    geom: WheelLayout,
+    phi1: float,
+    phase: float,
+    tol: float,
+    placement=None,
+) -> StepClearance:
     """Clearance figures at worm angle ``phi1``.
 
     Args:
@@ -113,8 +126,9 @@ def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, p
         The step's :class:`StepClearance`.
     """
     a, R, z2 = geom.a, geom.R, geom.z2
-    rho, beta, u, keep = _wheel_coordinates(cand, design, phi1, (geom.u_min - tol, geom.back),
-                                            placement)
+    rho, beta, u, keep = _wheel_coordinates(
+        cand, design, phi1, (geom.u_min - tol, geom.back), placement
+    )
     near = (rho >= geom.bore_radius - tol) & (rho <= geom.outer_radius + tol)
     rho, beta, u, zw = rho[near], beta[near], u[near], cand.z[keep][near]
     pitch = 2 * np.pi / z2
@@ -134,16 +148,18 @@ def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, p
     pin = np.minimum.reduce([geom.pin_radius - d_axis, u - geom.u_min, geom.back - u])
     m = pin > 0
     np.maximum.at(depth["pin"], j[m], pin[m])
-    disk = np.minimum.reduce([rho - geom.bore_radius, geom.outer_radius - rho, u - geom.u_max,
-                              geom.back - u])
+    disk = np.minimum.reduce(
+        [rho - geom.bore_radius, geom.outer_radius - rho, u - geom.u_max, geom.back - u]
+    )
     m = disk > 0
     if m.any():
         depth["wheel"][:] = disk[m].max()
 
     # contact within tol: distance to the roller body (lateral surface and free end)
     dr, dz = d_axis - R, geom.u_min - u
-    dist = np.where((dr < 0) & (dz < 0), np.maximum(dr, dz),
-                    np.hypot(np.maximum(dr, 0), np.maximum(dz, 0)))
+    dist = np.where(
+        (dr < 0) & (dz < 0), np.maximum(dr, dz), np.hypot(np.maximum(dr, 0), np.maximum(dz, 0))
+    )
     touch = (dist <= tol) & (u <= geom.u_max)
     touching = np.zeros((z2, 2), bool)
     touching_z = np.full((z2, 2), np.nan)
@@ -169,5 +185,12 @@ def step_clearance(cand: CandidateVertices, design: Design, geom: WheelLayout, p
     np.minimum.at(up, jl[ahead], al[ahead] - alpha_c[ahead])
     np.maximum.at(lo, jl[~ahead], al[~ahead] + alpha_c[~ahead])
     ju, jlo = int(np.argmin(up)), int(np.argmax(lo))
-    return StepClearance(float(up[ju]), float(lo[jlo]), ju if np.isfinite(up[ju]) else -1,
-                         jlo if np.isfinite(lo[jlo]) else -1, depth, touching, touching_z)
+    return StepClearance(
+        float(up[ju]),
+        float(lo[jlo]),
+        ju if np.isfinite(up[ju]) else -1,
+        jlo if np.isfinite(lo[jlo]) else -1,
+        depth,
+        touching,
+        touching_z,
+    )

@@ -47,10 +47,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..contact.errors import AssemblyErrors
+from ..geometry.choices import Layout, hand_of_sign
 from ..geometry.design import Design
-from ..geometry.params import DriveParams
 from ..geometry.envelope import FLANKS
 from ..geometry.meshing import working_zone
+from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
 from ..geometry.units import ARCSEC, finite_or_none
 from ..geometry.wheel import WheelLayout, roller_number
@@ -61,7 +62,6 @@ from .prefilter import MARGIN, WormTriangles, flag_disk, flag_rollers
 from .prism_volume import Prism, part_volumes
 from .wheel_solids import PART_KINDS, roller_affine, shrunk_bounds, shrunk_solids
 from .worm_mesh import WormMesh, WormSource, worm_mesh
-from ..geometry.choices import Layout, hand_of_sign
 
 HAND_PROBE_STEPS = 4  # steps of the opposite-hand check of an interfering worm
 _WEDGES = 12  # angular wedges the worm is split into for the booleans
@@ -97,14 +97,22 @@ class Finding:
     def describe(self) -> str:
         """One line for the terminal."""
         if self.what == "backlash" and self.amount < 0:
-            return (f"interference: the wheel has no free position; overlap "
-                    f"{-self.amount:.5g} arcsec {self.where()}")
+            return (
+                f"interference: the wheel has no free position; overlap "
+                f"{-self.amount:.5g} arcsec {self.where()}"
+            )
         return f"{self.what} {self.amount:.5g} {_UNITS[self.what]} {self.where()}"
 
     def to_dict(self) -> dict:
         """JSON-ready fields."""
-        return dict(what=self.what, step=self.step, phi1_deg=self.phi1_deg, roller=self.roller,
-                    part=self.part, amount=self.amount)
+        return dict(
+            what=self.what,
+            step=self.step,
+            phi1_deg=self.phi1_deg,
+            roller=self.roller,
+            part=self.part,
+            amount=self.amount,
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,59 +197,84 @@ class CheckResult:
         return out
 
     def describe(self, what: str) -> str:
-        """The summary of one criterion (``penetration``, ``volume``, ``backlash``), no placeholders.
+        """The summary of one criterion (``penetration``, ``volume``, ``backlash``).
 
         A penetration or volume that does not occur reads ``none``; a negative backlash is
         read as the overlap of a wheel with no free position.
         """
         limit = f"limit {self.max_backlash_arcsec:.2f} arcsec"
-        f = {"penetration": self.worst_penetration, "volume": self.worst_volume,
-             "backlash": self.worst_backlash}[what]
+        f = {
+            "penetration": self.worst_penetration,
+            "volume": self.worst_volume,
+            "backlash": self.worst_backlash,
+        }[what]
         if f is None:
-            return ("none (no worm vertex inside a part)" if what == "penetration"
-                    else "none (no part meets the worm)")
+            return (
+                "none (no worm vertex inside a part)"
+                if what == "penetration"
+                else "none (no part meets the worm)"
+            )
         if what == "backlash" and f.amount < 0:
             if self.interference:
                 return f"{f.describe()}; {limit}"
-            return (f"{f.amount:.2f} arcsec: no free position, overlap {-f.amount:.2g} arcsec "
-                    f"within the tolerance ({limit}) {f.where()}")
-        note = {"backlash": f" ({limit})",
-                "penetration": (f", within the {self.tolerance_mm:g} mm tolerance"
-                                if f.amount <= self.tolerance_mm else "")}.get(what, "")
+            return (
+                f"{f.amount:.2f} arcsec: no free position, overlap {-f.amount:.2g} arcsec "
+                f"within the tolerance ({limit}) {f.where()}"
+            )
+        note = {
+            "backlash": f" ({limit})",
+            "penetration": (
+                f", within the {self.tolerance_mm:g} mm tolerance"
+                if f.amount <= self.tolerance_mm
+                else ""
+            ),
+        }.get(what, "")
         return f"{f.amount:.5g} {_UNITS[what]} {f.where()}{note}"
 
     def to_dict(self) -> dict:
         """JSON-ready summary with every step's numbers (``roller``: CAD roller number)."""
+
         def finding(f):
             return None if f is None else f.to_dict()
 
         steps = []
         for k in range(len(self.phi1)):
-            steps.append(dict(
-                step=k, phi1_deg=math.degrees(self.phi1[k]),
-                upper_arcsec=finite_or_none(self.upper_arcsec[k]),
-                lower_arcsec=finite_or_none(self.lower_arcsec[k]),
-                backlash_arcsec=finite_or_none(self.step_backlash_arcsec[k]),
-                penetration_mm={p: float(v[k]) for p, v in self.step_penetration_mm.items()},
-                volume_mm3={p: float(v[k]) for p, v in self.step_volume_mm3.items()},
-                rollers_in_contact=int(self.rollers_in_contact[k]),
-                flank_contacts=dict(zip(FLANKS, map(int, self.flank_contacts[k]))),
-                passive_contacts=int(self.passive_contacts[k]),
-                rollers_tested=int(self.rollers_tested[k]),
-                boolean_parts=int(self.boolean_parts[k]),
-                clipped_parts=int(self.clipped_parts[k])))
-        return dict(passed=self.passed, interference=self.interference,
-                    backlash_exceeded=self.backlash_exceeded,
-                    backlash_arcsec=finite_or_none(self.backlash_arcsec),
-                    max_backlash_arcsec=self.max_backlash_arcsec,
-                    penetration_mm=self.penetration_mm, volume_mm3=self.volume_mm3,
-                    tolerance_mm=self.tolerance_mm, phase_error_arcsec=self.phase_error_arcsec,
-                    worm_source=self.worm_source, hint=self.hint or None,
-                    clearance_play_arcsec=list(self.clearance_play_arcsec),
-                    assembly_errors=dict(self.assembly_errors),
-                    worst_penetration=finding(self.worst_penetration),
-                    worst_volume=finding(self.worst_volume),
-                    worst_backlash=finding(self.worst_backlash), steps=steps)
+            steps.append(
+                dict(
+                    step=k,
+                    phi1_deg=math.degrees(self.phi1[k]),
+                    upper_arcsec=finite_or_none(self.upper_arcsec[k]),
+                    lower_arcsec=finite_or_none(self.lower_arcsec[k]),
+                    backlash_arcsec=finite_or_none(self.step_backlash_arcsec[k]),
+                    penetration_mm={p: float(v[k]) for p, v in self.step_penetration_mm.items()},
+                    volume_mm3={p: float(v[k]) for p, v in self.step_volume_mm3.items()},
+                    rollers_in_contact=int(self.rollers_in_contact[k]),
+                    flank_contacts=dict(zip(FLANKS, map(int, self.flank_contacts[k]))),
+                    passive_contacts=int(self.passive_contacts[k]),
+                    rollers_tested=int(self.rollers_tested[k]),
+                    boolean_parts=int(self.boolean_parts[k]),
+                    clipped_parts=int(self.clipped_parts[k]),
+                )
+            )
+        return dict(
+            passed=self.passed,
+            interference=self.interference,
+            backlash_exceeded=self.backlash_exceeded,
+            backlash_arcsec=finite_or_none(self.backlash_arcsec),
+            max_backlash_arcsec=self.max_backlash_arcsec,
+            penetration_mm=self.penetration_mm,
+            volume_mm3=self.volume_mm3,
+            tolerance_mm=self.tolerance_mm,
+            phase_error_arcsec=self.phase_error_arcsec,
+            worm_source=self.worm_source,
+            hint=self.hint or None,
+            clearance_play_arcsec=list(self.clearance_play_arcsec),
+            assembly_errors=dict(self.assembly_errors),
+            worst_penetration=finding(self.worst_penetration),
+            worst_volume=finding(self.worst_volume),
+            worst_backlash=finding(self.worst_backlash),
+            steps=steps,
+        )
 
 
 @functools.lru_cache(maxsize=16)
@@ -313,8 +346,9 @@ class _Worm:
     reach: float = 0.0
 
     @classmethod
-    def of(cls, mesh: WormMesh, geom: WheelLayout, tol: float, prefilter: bool,
-           reach: float = 0.0) -> "_Worm":
+    def of(
+        cls, mesh: WormMesh, geom: WheelLayout, tol: float, prefilter: bool, reach: float = 0.0
+    ) -> _Worm:
         wedges = WormWedges.split(mesh.solid, mesh.vertices, _WEDGES)
         solids = shrunk_solids(geom, tol)
         tris, prisms = None, {}
@@ -323,16 +357,31 @@ class _Worm:
         if prefilter and geom.u_max - reach > wedges.r_max + MARGIN:
             tris = WormTriangles.of(mesh.vertices, mesh.faces, geom.u_min - tol - reach)
             prisms = {k: Prism.of(solids[k]) for k in ("roller", "pin")}
-        return cls(mesh, geom, CandidateVertices.of(mesh.vertices, geom, tol + reach), solids,
-                   wedges, shrunk_bounds(geom, tol), tris, prisms, reach)
+        return cls(
+            mesh,
+            geom,
+            CandidateVertices.of(mesh.vertices, geom, tol + reach),
+            solids,
+            wedges,
+            shrunk_bounds(geom, tol),
+            tris,
+            prisms,
+            reach,
+        )
 
 
-def check(params_or_design: DriveParams | Design, worm: WormSource = None,
-          steps: int = DEFAULT_STEPS, tolerance: float = DEFAULT_TOLERANCE,
-          max_backlash_arcsec: float | None = None, phase_error_arcsec: float = 0.0,
-          progress: bool = False, prefilter: bool = True,
-          errors: Mapping[str, float] | AssemblyErrors | None = None,
-          processes: int | None = None) -> CheckResult:
+def check(
+    params_or_design: DriveParams | Design,
+    worm: WormSource = None,
+    steps: int = DEFAULT_STEPS,
+    tolerance: float = DEFAULT_TOLERANCE,
+    max_backlash_arcsec: float | None = None,
+    phase_error_arcsec: float = 0.0,
+    progress: bool = False,
+    prefilter: bool = True,
+    errors: Mapping[str, float] | AssemblyErrors | None = None,
+    processes: int | None = None,
+) -> CheckResult:
     """Check a worm against the roller wheel of a design over one mesh cycle.
 
     Args:
@@ -365,29 +414,40 @@ def check(params_or_design: DriveParams | Design, worm: WormSource = None,
         DesignError: Invalid design, unreadable worm, no worm available.
         ArgumentError: An argument out of its range (:func:`.defaults.check_arguments`).
     """
-    two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec,
-                          processes) == 2
+    two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes) == 2
     design = as_design(params_or_design)
     mesh: WormMesh = worm_mesh(worm, design, tolerance)
-    limit = (default_max_backlash_arcsec(design, tolerance) if max_backlash_arcsec is None
-             else float(max_backlash_arcsec))
+    limit = (
+        default_max_backlash_arcsec(design, tolerance)
+        if max_backlash_arcsec is None
+        else float(max_backlash_arcsec)
+    )
     from ..contact.errors import errors_from_mapping
 
     errors = errors_from_mapping(errors)
     wheel = replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
     setup = _Worm.of(mesh, wheel, tolerance, prefilter, _reach(errors, wheel))
-    result = _cycle(design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors,
-                    two)
+    result = _cycle(
+        design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors, two
+    )
     if result.interference:
         # the mirror image has the same dimensions (the rules are symmetric): no re-resolve
-        other = replace(design, hand=-design.hand,
-                        params=replace(design.params, hand=hand_of_sign(-design.hand)))
-        probe = _cycle(other, setup, HAND_PROBE_STEPS, tolerance, limit, phase_error_arcsec,
-                       False, errors)
+        other = replace(
+            design,
+            hand=-design.hand,
+            params=replace(design.params, hand=hand_of_sign(-design.hand)),
+        )
+        probe = _cycle(
+            other, setup, HAND_PROBE_STEPS, tolerance, limit, phase_error_arcsec, False, errors
+        )
         if probe.passed:
-            result = replace(result, hint=(
-                f"the worm looks {hand_of_sign(other.hand)}-handed: the design says "
-                f"{hand_of_sign(design.hand)}; check `hand`"))
+            result = replace(
+                result,
+                hint=(
+                    f"the worm looks {hand_of_sign(other.hand)}-handed: the design says "
+                    f"{hand_of_sign(design.hand)}; check `hand`"
+                ),
+            )
     return result
 
 
@@ -400,8 +460,11 @@ def _reach(errors, wheel: WheelLayout) -> float:
     """
     from ..contact.placement import ARCMIN
 
-    return (abs(errors.centre_distance) + max(0.0, -errors.wheel_axial)
-            + abs(errors.shaft_angle) * ARCMIN * math.hypot(wheel.back, wheel.outer_radius))
+    return (
+        abs(errors.centre_distance)
+        + max(0.0, -errors.wheel_axial)
+        + abs(errors.shaft_angle) * ARCMIN * math.hypot(wheel.back, wheel.outer_radius)
+    )
 
 
 def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float) -> dict:
@@ -417,13 +480,20 @@ def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float
     return out
 
 
-
 PARALLEL_STEPS = 48
 """From this many steps on, :func:`check` runs every second step in a forked child."""
 
 
-def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: float,
-           placement, which: np.ndarray, progress: bool) -> dict:
+def _steps(
+    design: Design,
+    w: _Worm,
+    phi1: np.ndarray,
+    phase: float,
+    tolerance: float,
+    placement,
+    which: np.ndarray,
+    progress: bool,
+) -> dict:
     """The figures of the steps ``which`` of the worm angles ``phi1`` (rad): name -> array over
     ``which`` (see :func:`_cycle` for their use)."""
     geom, tris, bounds = w.geom, w.tris, w.bounds
@@ -432,10 +502,18 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
         slabs = {k: bounds[k][1:] for k in ("roller", "pin")}
     z2, pitch = design.z2, 2 * math.pi / design.z2
     n = len(which)
-    f = dict(upper=np.empty(n), lower=np.empty(n), up_j=np.empty(n, int), lo_j=np.empty(n, int),
-             in_contact=np.zeros(n, int), flank_contacts=np.zeros((n, 2), int),
-             passive=np.zeros(n, int), tested=np.zeros(n, int), n_bool=np.zeros(n, int),
-             n_clip=np.zeros(n, int))
+    f = dict(
+        upper=np.empty(n),
+        lower=np.empty(n),
+        up_j=np.empty(n, int),
+        lo_j=np.empty(n, int),
+        in_contact=np.zeros(n, int),
+        flank_contacts=np.zeros((n, 2), int),
+        passive=np.zeros(n, int),
+        tested=np.zeros(n, int),
+        n_bool=np.zeros(n, int),
+        n_clip=np.zeros(n, int),
+    )
     for kind in PART_KINDS:
         f[f"pen_{kind}"], f[f"vol_{kind}"] = np.zeros(n), np.zeros(n)
         f[f"pen_j_{kind}"], f[f"vol_j_{kind}"] = np.zeros(n, int), np.zeros(n, int)
@@ -452,8 +530,10 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
         f["in_contact"][k] = int(c.touching.any(1).sum())
         f["flank_contacts"][k] = c.touching.sum(0)
         if design.layout == Layout.SPLIT:
-            f["passive"][k] = int(np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
-                                  + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0)))
+            f["passive"][k] = int(
+                np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
+                + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0))
+            )
         phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
         mats = dict(enumerate(roller_affine(design, p1, phi2_0 + np.arange(z2) * pitch)))
         if placement is not None:
@@ -465,11 +545,22 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
             hits = flag_rollers(tris, {j: mats[j] for j in placed[0]}, radii, slabs)
             exact, f["n_clip"][k] = part_volumes(w.prisms, hits, mats, z2)
             # rollers and pins have their volumes: only the disk may go to manifold3d
-            flags = ({}, placed[1] is not None and flag_disk(tris, mats[0], (-geom.a, 0.0),
-                                                              *bounds["wheel"]))
+            flags = (
+                {},
+                placed[1] is not None
+                and flag_disk(tris, mats[0], (-geom.a, 0.0), *bounds["wheel"]),
+            )
         v, f["tested"][k], f["n_bool"][k] = step_volumes(
-            w.wedges, w.solids, mats, mats[0], z2, p1, geom.u_min - tolerance - w.reach,
-            flags, placed)
+            w.wedges,
+            w.solids,
+            mats,
+            mats[0],
+            z2,
+            p1,
+            geom.u_min - tolerance - w.reach,
+            flags,
+            placed,
+        )
         if exact is not None:
             v.update(exact)
         for kind in PART_KINDS:
@@ -480,9 +571,17 @@ def _steps(design: Design, w: _Worm, phi1: np.ndarray, phase: float, tolerance: 
     return f
 
 
-def _cycle(design: Design, w: _Worm, steps: int, tolerance: float, limit: float,
-           phase_error_arcsec: float, progress: bool, errors=None,
-           two_processes: bool = False) -> CheckResult:
+def _cycle(
+    design: Design,
+    w: _Worm,
+    steps: int,
+    tolerance: float,
+    limit: float,
+    phase_error_arcsec: float,
+    progress: bool,
+    errors=None,
+    two_processes: bool = False,
+) -> CheckResult:
     """The check of the prepared worm ``w`` against ``design`` at ``steps`` steps (from
     :data:`PARALLEL_STEPS` of them split over two processes with ``two_processes``)."""
     phase = phase_error_arcsec * ARCSEC
@@ -533,22 +632,44 @@ def _cycle(design: Design, w: _Worm, steps: int, tolerance: float, limit: float,
 
     w_pen, w_vol = worst("penetration", pen, pen_j), worst("volume", vol, vol_j)
     s = int(np.argmax(play))
-    w_play = Finding("backlash", s, math.degrees(phi1[s]),
-                     number(int(up_j[s] if upper[s] <= -lower[s] else lo_j[s])), "roller",
-                     float(play[s]))
+    w_play = Finding(
+        "backlash",
+        s,
+        math.degrees(phi1[s]),
+        number(int(up_j[s] if upper[s] <= -lower[s] else lo_j[s])),
+        "roller",
+        float(play[s]),
+    )
     penetration = 0.0 if w_pen is None else w_pen.amount
     volume = 0.0 if w_vol is None else w_vol.amount
     interference = penetration > tolerance or volume > OVERLAP_EPS_MM3
     exceeded = not bool(np.all(play <= limit))
     return CheckResult(
-        passed=not (interference or exceeded), interference=interference,
-        backlash_exceeded=exceeded, backlash_arcsec=float(play.max()),
-        penetration_mm=penetration, volume_mm3=volume, tolerance_mm=tolerance,
-        max_backlash_arcsec=limit, phase_error_arcsec=phase_error_arcsec,
-        worst_penetration=w_pen, worst_volume=w_vol, worst_backlash=w_play, phi1=phi1,
-        upper_arcsec=upper / ARCSEC, lower_arcsec=lower / ARCSEC, step_backlash_arcsec=play,
-        step_penetration_mm=pen, step_volume_mm3=vol, rollers_in_contact=in_contact,
-        flank_contacts=flank_contacts, passive_contacts=passive, rollers_tested=tested,
-        boolean_parts=n_bool, clipped_parts=n_clip, worm_source=w.mesh.source,
+        passed=not (interference or exceeded),
+        interference=interference,
+        backlash_exceeded=exceeded,
+        backlash_arcsec=float(play.max()),
+        penetration_mm=penetration,
+        volume_mm3=volume,
+        tolerance_mm=tolerance,
+        max_backlash_arcsec=limit,
+        phase_error_arcsec=phase_error_arcsec,
+        worst_penetration=w_pen,
+        worst_volume=w_vol,
+        worst_backlash=w_play,
+        phi1=phi1,
+        upper_arcsec=upper / ARCSEC,
+        lower_arcsec=lower / ARCSEC,
+        step_backlash_arcsec=play,
+        step_penetration_mm=pen,
+        step_volume_mm3=vol,
+        rollers_in_contact=in_contact,
+        flank_contacts=flank_contacts,
+        passive_contacts=passive,
+        rollers_tested=tested,
+        boolean_parts=n_bool,
+        clipped_parts=n_clip,
+        worm_source=w.mesh.source,
         clearance_play_arcsec=clearance_play_arcsec(design),
-        assembly_errors=errors.as_dict() if errors is not None else {})
+        assembly_errors=errors.as_dict() if errors is not None else {},
+    )

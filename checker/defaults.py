@@ -22,8 +22,13 @@ CHECK_RANGES = {
 """The ranges of :func:`rollerworm.checker.cycle.check`'s numeric arguments."""
 
 
-def check_arguments(steps: int, tolerance: float, max_backlash_arcsec: float | None = None,
-                    phase_error_arcsec: float = 0.0, processes: int | None = None) -> int:
+def check_arguments(
+    steps: int,
+    tolerance: float,
+    max_backlash_arcsec: float | None = None,
+    phase_error_arcsec: float = 0.0,
+    processes: int | None = None,
+) -> int:
     """Check the arguments of :func:`rollerworm.checker.cycle.check` before any work.
 
     Returns:
@@ -46,5 +51,6 @@ def check_arguments(steps: int, tolerance: float, max_backlash_arcsec: float | N
     except ValueError:
         if processes is not None:
             raise ArgumentError("processes", processes, "must be 1 or 2") from None
-        raise ArgumentError(PROCESSES_ENV, os.environ.get(PROCESSES_ENV),
-                            "must be 1 or 2") from None
+        raise ArgumentError(
+            PROCESSES_ENV, os.environ.get(PROCESSES_ENV), "must be 1 or 2"
+        ) from None

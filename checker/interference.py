@@ -70,7 +70,7 @@ class WormWedges:
         self.r_max = float(np.hypot(vertices[:, 0], vertices[:, 1]).max())
 
     @classmethod
-    def split(cls, worm: m3d.Manifold, vertices: np.ndarray, wedges: int = 12) -> "WormWedges":
+    def split(cls, worm: m3d.Manifold, vertices: np.ndarray, wedges: int = 12) -> WormWedges:
         """The worm ``worm`` in ``wedges`` wedges; ``vertices`` (n, 3) give its largest radius."""
         return cls(worm, vertices, wedges)
 
@@ -109,8 +109,10 @@ class WormWedges:
             if off > half + math.pi / n:
                 continue
             if spans and not any(
-                    abs((mid - 0.5 * (lo + hi) + math.pi) % (2 * math.pi) - math.pi)
-                    <= 0.5 * (hi - lo) + math.pi / n for lo, hi in spans):
+                abs((mid - 0.5 * (lo + hi) + math.pi) % (2 * math.pi) - math.pi)
+                <= 0.5 * (hi - lo) + math.pi / n
+                for lo, hi in spans
+            ):
                 continue
             out.append(w)
         if not out:
@@ -124,8 +126,9 @@ def _volume(cells: list, part: m3d.Manifold) -> float:
     return v if v > OVERLAP_EPS_MM3 else 0.0
 
 
-def placed_parts(worm: WormWedges, solids: dict, roller_mats: dict,
-                 wheel_mat: np.ndarray) -> tuple[dict, m3d.Manifold | None]:
+def placed_parts(
+    worm: WormWedges, solids: dict, roller_mats: dict, wheel_mat: np.ndarray
+) -> tuple[dict, m3d.Manifold | None]:
     """The tested parts of one step: rollers (with pin) and wheel whose box meets the worm's.
 
     Returns:
@@ -140,9 +143,17 @@ def placed_parts(worm: WormWedges, solids: dict, roller_mats: dict,
     return placed, (wheel if boxes_overlap(_box(wheel), worm.bounds) else None)
 
 
-def step_volumes(worm: WormWedges, solids: dict, roller_mats: dict, wheel_mat: np.ndarray,
-                 z2: int, phi1: float, y_min: float, flags=None,
-                 placed=None) -> tuple[dict, int, int]:
+def step_volumes(
+    worm: WormWedges,
+    solids: dict,
+    roller_mats: dict,
+    wheel_mat: np.ndarray,
+    z2: int,
+    phi1: float,
+    y_min: float,
+    flags=None,
+    placed=None,
+) -> tuple[dict, int, int]:
     """Intersection volume of every part with the worm at one step.
 
     Args:
@@ -173,14 +184,16 @@ def step_volumes(worm: WormWedges, solids: dict, roller_mats: dict, wheel_mat: n
         with_wheel = wheel is not None
     else:
         per_roller, wheel_flag = flags
-        kinds = {j: tuple(k for k in ("roller", "pin") if per_roller.get(j, {}).get(k))
-                 for j in rollers}
+        kinds = {
+            j: tuple(k for k in ("roller", "pin") if per_roller.get(j, {}).get(k)) for j in rollers
+        }
         kinds = {j: k for j, k in kinds.items() if k}
         with_wheel = wheel is not None and bool(wheel_flag)
     parts = {}
     for j, ks in kinds.items():
-        parts[j] = (rollers[j] if ks == ("roller", "pin")
-                    else solids[ks[0]].transform(roller_mats[j]))
+        parts[j] = (
+            rollers[j] if ks == ("roller", "pin") else solids[ks[0]].transform(roller_mats[j])
+        )
     n_bool = sum(len(ks) for ks in kinds.values()) + int(with_wheel)
     todo = list(parts.values()) + ([wheel] if with_wheel else [])
     if not todo:

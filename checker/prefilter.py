@@ -138,8 +138,9 @@ class WormTriangles:
     ids: np.ndarray
 
     @classmethod
-    def of(cls, vertices: np.ndarray, faces: np.ndarray, r_min: float, dz: float = 2.0,
-           npsi: int = 36) -> "WormTriangles":
+    def of(
+        cls, vertices: np.ndarray, faces: np.ndarray, r_min: float, dz: float = 2.0, npsi: int = 36
+    ) -> WormTriangles:
         """Bucket the triangles of ``vertices[faces]`` having a vertex at worm radius ``>= r_min``.
 
         A triangle lies inside the disk of its largest vertex radius (convexity), so the others
@@ -199,8 +200,11 @@ class WormTriangles:
             lo, hi = ang[0] + rel.min(), ang[0] + rel.max()
             ip0, ip1 = math.floor(lo / cell), math.floor(hi / cell)
             ips = [i % self.npsi for i in range(ip0, min(ip1, ip0 + self.npsi - 1) + 1)]
-        chunks = [self.ids[self.start[c]:self.start[c + 1]]
-                  for iz in range(iz0, iz1 + 1) for c in (iz * self.npsi + ip for ip in ips)]
+        chunks = [
+            self.ids[self.start[c] : self.start[c + 1]]
+            for iz in range(iz0, iz1 + 1)
+            for c in (iz * self.npsi + ip for ip in ips)
+        ]
         return np.concatenate(chunks) if chunks else np.zeros(0, np.intp)
 
     def local(self, ids: np.ndarray | slice, mat: np.ndarray) -> np.ndarray:
@@ -256,8 +260,11 @@ def flag_rollers(tris: WormTriangles, mats: dict, radii: dict, slabs: dict) -> d
             # wide of the cylinder); the survivors are tested exactly as before
             c = _into_frame(tris.centre[ids], mat)
             reach = tris.spread[ids] + _SLACK
-            ids = ids[(np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
-                      & (c[:, 2] + reach >= u_lo) & (c[:, 2] - reach <= u_hi)]
+            ids = ids[
+                (np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
+                & (c[:, 2] + reach >= u_lo)
+                & (c[:, 2] - reach <= u_hi)
+            ]
         if ids.size:
             loc = tris.local(ids, mat)
             zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)
@@ -275,8 +282,15 @@ def flag_rollers(tris: WormTriangles, mats: dict, radii: dict, slabs: dict) -> d
     return out
 
 
-def flag_disk(tris: WormTriangles, mat: np.ndarray, centre_xy: tuple, r_in: float,
-              r_out: float, u0: float, u1: float) -> bool:
+def flag_disk(
+    tris: WormTriangles,
+    mat: np.ndarray,
+    centre_xy: tuple,
+    r_in: float,
+    r_out: float,
+    u0: float,
+    u1: float,
+) -> bool:
     """Whether the worm may meet the annulus ``r_in <= rho <= r_out``, ``u0 <= u <= u1``.
 
     Args:
@@ -295,5 +309,6 @@ def flag_disk(tris: WormTriangles, mat: np.ndarray, centre_xy: tuple, r_in: floa
     cx, cy = centre_xy
     d_min = _point_triangle_distance_2d(cx, cy, loc[..., :2])
     d_max = np.hypot(loc[..., 0] - cx, loc[..., 1] - cy).max(1)
-    return bool(np.any((zhi >= u0) & (zlo <= u1) & (d_min < r_out + MARGIN)
-                       & (d_max > r_in - MARGIN)))
+    return bool(
+        np.any((zhi >= u0) & (zlo <= u1) & (d_min < r_out + MARGIN) & (d_max > r_in - MARGIN))
+    )

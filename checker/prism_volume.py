@@ -15,8 +15,9 @@ projection on the ``xy`` plane, and ``z`` is linear on it, so each fan triangle 
 piece contributes its signed projected area times its mean ``z - z0``: exact up to round-off,
 with no manifold boolean. The pieces are the worm triangles clipped to the prism's half-spaces
 (Sutherland-Hodgman), each piece by the plane it reaches farthest beyond until it lies inside
-all; a triangle inside every half-space needs no clipping, one outside any of them is dropped. The half-spaces are read from the manifold3d solid itself, so the polygon is
-the one the boolean method intersects.
+all; a triangle inside every half-space needs no clipping, one outside any of them is dropped.
+The half-spaces are read from the manifold3d solid itself, so the polygon is the one the boolean
+method intersects.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ class Prism:
         return float(self.offsets[np.abs(self.normals[:, 2]) < 0.5].min())
 
     @classmethod
-    def of(cls, solid: m3d.Manifold) -> "Prism":
+    def of(cls, solid: m3d.Manifold) -> Prism:
         """The face planes of a convex manifold3d prism whose axis is ``z``.
 
         Raises:
@@ -68,8 +69,9 @@ class Prism:
         n /= np.linalg.norm(n, axis=1, keepdims=True)
         offsets = np.einsum("ij,ij->i", n, t[:, 0])
         # one plane per face: the triangles of a face agree to round-off; keep one unrounded
-        _, first = np.unique(np.round(np.column_stack([n, offsets]), _ROUND), axis=0,
-                             return_index=True)
+        _, first = np.unique(
+            np.round(np.column_stack([n, offsets]), _ROUND), axis=0, return_index=True
+        )
         normals, offsets = n[first], offsets[first]
         nz = normals[:, 2]
         if not np.all((np.abs(nz) < 1e-9) | (np.abs(np.abs(nz) - 1) < 1e-9)):
@@ -95,8 +97,11 @@ class Prism:
             return 0.0
         z = tri[..., 2]
         # inside every side plane: all vertices within the apothem (the polygon's inner circle)
-        easy = (np.hypot(tri[..., 0], tri[..., 1]).max(1) <= self.apothem) \
-            & (z.min(1) >= self.z0) & (z.max(1) <= self.z1)
+        easy = (
+            (np.hypot(tri[..., 0], tri[..., 1]).max(1) <= self.apothem)
+            & (z.min(1) >= self.z0)
+            & (z.max(1) <= self.z1)
+        )
         total = float(np.sum(self._fan_term(tri[easy], np.full(easy.sum(), 3))))
         tri = tri[~easy]
         out = tri @ self.normals.T - self.offsets > 0  # (n, 3, m): outside a face plane
@@ -124,16 +129,21 @@ class Prism:
             return np.zeros(0)
         p0 = poly[:, :1]
         a, b = poly[:, 1:-1], poly[:, 2:]
-        area = 0.5 * ((a[..., 0] - p0[..., 0]) * (b[..., 1] - p0[..., 1])
-                      - (a[..., 1] - p0[..., 1]) * (b[..., 0] - p0[..., 0]))
+        area = 0.5 * (
+            (a[..., 0] - p0[..., 0]) * (b[..., 1] - p0[..., 1])
+            - (a[..., 1] - p0[..., 1]) * (b[..., 0] - p0[..., 0])
+        )
         zbar = (p0[..., 2] + a[..., 2] + b[..., 2]) / 3 - self.z0
         used = np.arange(1, poly.shape[1] - 1)[None, :] < (count - 1)[:, None]
         return np.where(used, area * zbar, 0.0).sum(axis=1)
 
 
-def _clip_rows(poly: np.ndarray, count: np.ndarray, rows: np.ndarray, normal: np.ndarray,
-               offset: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Clip the padded polygons ``poly[rows]`` to ``normal[i] . x <= offset[i]`` (Sutherland-Hodgman).
+def _clip_rows(
+    poly: np.ndarray, count: np.ndarray, rows: np.ndarray, normal: np.ndarray, offset: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Clip the padded polygons ``poly[rows]`` to ``normal[i] . x <= offset[i]``.
+
+    Sutherland-Hodgman.
 
     Each vertex is kept if inside, followed by the crossing point of its edge to the next
     vertex if that edge crosses the plane: the clipped polygon in boundary order.

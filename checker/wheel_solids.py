@@ -51,6 +51,7 @@ def shrunk_solids(wheel: WheelLayout, tol: float) -> dict:
     The roller and pin are centred on the roller axis; the wheel disk on the wheel axis
     ``(-a, 0)``.
     """
+
     def cyl(r, z0, z1, n):
         return m3d.Manifold.cylinder(z1 - z0, r, r, n).translate((0.0, 0.0, z0))
 
@@ -58,8 +59,12 @@ def shrunk_solids(wheel: WheelLayout, tol: float) -> dict:
     roller = cyl(r, wheel.u_min + tol, wheel.u_max, segments_for(wheel.R, tol))
     p = wheel.pin_radius - tol
     pin = cyl(p, wheel.u_min + tol, wheel.back - tol, segments_for(wheel.pin_radius, tol))
-    outer = cyl(wheel.outer_radius - tol, wheel.u_max + tol, wheel.back - tol,
-                segments_for(wheel.outer_radius, tol))
+    outer = cyl(
+        wheel.outer_radius - tol,
+        wheel.u_max + tol,
+        wheel.back - tol,
+        segments_for(wheel.outer_radius, tol),
+    )
     n_b = segments_for(wheel.bore_radius, tol)
     bore_r = (wheel.bore_radius + tol) / math.cos(math.pi / n_b)
     bore = cyl(bore_r, wheel.u_max, wheel.back, n_b)
@@ -76,10 +81,16 @@ def shrunk_bounds(wheel: WheelLayout, tol: float) -> dict:
         Polygon vertices of the outer walls lie on these radii (inscribed), the bore
         polygon is circumscribed around ``r_in``, so each polygonal part lies inside.
     """
-    return {"roller": (wheel.R - tol, wheel.u_min + tol, wheel.u_max),
-            "pin": (wheel.pin_radius - tol, wheel.u_min + tol, wheel.back - tol),
-            "wheel": (wheel.bore_radius + tol, wheel.outer_radius - tol, wheel.u_max + tol,
-                      wheel.back - tol)}
+    return {
+        "roller": (wheel.R - tol, wheel.u_min + tol, wheel.u_max),
+        "pin": (wheel.pin_radius - tol, wheel.u_min + tol, wheel.back - tol),
+        "wheel": (
+            wheel.bore_radius + tol,
+            wheel.outer_radius - tol,
+            wheel.u_max + tol,
+            wheel.back - tol,
+        ),
+    }
 
 
 def roller_affine(design: Design, phi1: float, phi2) -> np.ndarray:
@@ -97,5 +108,12 @@ def roller_affine(design: Design, phi1: float, phi2) -> np.ndarray:
     basis = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
     phi2 = np.asarray(phi2, dtype=float)
     pts = design.envelope.to_worm(basis, phi1, phi2[..., None])  # (..., 4, 3)
-    return np.stack([pts[..., 1, :] - pts[..., 0, :], pts[..., 2, :] - pts[..., 0, :],
-                     pts[..., 3, :] - pts[..., 0, :], pts[..., 0, :]], axis=-1)
+    return np.stack(
+        [
+            pts[..., 1, :] - pts[..., 0, :],
+            pts[..., 2, :] - pts[..., 0, :],
+            pts[..., 3, :] - pts[..., 0, :],
+            pts[..., 0, :],
+        ],
+        axis=-1,
+    )

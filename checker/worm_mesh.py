@@ -14,8 +14,8 @@ The checker works on one tessellated worm (:class:`WormMesh`) in the worm frame 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Union
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, Union
 
 import manifold3d as m3d
 import numpy as np
@@ -57,19 +57,28 @@ def _from_arrays(vertices, faces, source: str) -> WormMesh:
     mesh.merge()
     solid = m3d.Manifold(mesh)
     if solid.status() != m3d.Error.NoError or solid.is_empty():
-        raise DesignError(f"worm {source} is not a closed manifold solid "
-                          f"({solid.status().name})", None)
+        raise DesignError(
+            f"worm {source} is not a closed manifold solid ({solid.status().name})", None
+        )
     out = solid.to_mesh()
-    return WormMesh(np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
-                    np.asarray(out.tri_verts), solid, source)
+    return WormMesh(
+        np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
+        np.asarray(out.tri_verts),
+        solid,
+        source,
+    )
 
 
 def _from_manifold(solid: m3d.Manifold, source: str) -> WormMesh:
     if solid.is_empty():
         raise DesignError(f"worm {source} is empty", None)
     out = solid.to_mesh()
-    return WormMesh(np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
-                    np.asarray(out.tri_verts), solid, source)
+    return WormMesh(
+        np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
+        np.asarray(out.tri_verts),
+        solid,
+        source,
+    )
 
 
 def _from_shape(shape, tol: float, source: str) -> WormMesh:

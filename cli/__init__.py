@@ -14,7 +14,6 @@ from types import ModuleType
 
 from ..export.atomic import OutputError
 from ..geometry.errors import DesignError, RollerwormError
-
 from . import analyze, build, check, explore, info, load, machine, sweep, tca
 
 # command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
@@ -33,8 +32,10 @@ _COMMANDS: dict[str, tuple[ModuleType, str]] = {
 
 
 NEEDS_CAD = ("build", "check")  # commands that load OCP: the installed OCP is checked first
-DESCRIPTION = ("Design, analysis and CAD solids of the end-face roller enveloping worm drive. "
-               "Commands: " + ", ".join(_COMMANDS) + ".")
+DESCRIPTION = (
+    "Design, analysis and CAD solids of the end-face roller enveloping worm drive. "
+    "Commands: " + ", ".join(_COMMANDS) + "."
+)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -46,14 +47,23 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _parser() -> argparse.ArgumentParser:
-    root = _Parser(prog="rollerworm", description=DESCRIPTION,
-                   epilog="Run 'rollerworm COMMAND --help' for the options of a command.")
+    root = _Parser(
+        prog="rollerworm",
+        description=DESCRIPTION,
+        epilog="Run 'rollerworm COMMAND --help' for the options of a command.",
+    )
     sub = root.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name, (module, help_text) in _COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         p.add_argument("config", help="design file (TOML), e.g. samples/paper-a75-z20.toml")
-        p.add_argument("--set", dest="overrides", action="append", default=[],
-                       metavar="KEY=VALUE", help="override a design key (repeatable)")
+        p.add_argument(
+            "--set",
+            dest="overrides",
+            action="append",
+            default=[],
+            metavar="KEY=VALUE",
+            help="override a design key (repeatable)",
+        )
         p.add_argument("--quiet", action="store_true", help="no progress output")
         module.add_arguments(p)
         p.set_defaults(_module=module)

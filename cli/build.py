@@ -17,12 +17,25 @@ FORMATS = ("step", "stl", "3mf", "glb")
 def add_arguments(parser) -> None:
     """Options of ``rollerworm build``."""
     parser.add_argument("--out", required=True, help="output folder (created if missing)")
-    parser.add_argument("--phi1", type=float, default=0.0, metavar="DEG",
-                        help="worm angle of the assembly, degrees (default 0)")
-    parser.add_argument("--stl-tolerance", type=float, default=0.01, metavar="MM",
-                        help="linear deflection of STL/3MF/GLB tessellation, mm (default 0.01)")
-    parser.add_argument("--formats", default=DEFAULT_FORMATS,
-                        help=f"comma list of {', '.join(FORMATS)} (default {DEFAULT_FORMATS})")
+    parser.add_argument(
+        "--phi1",
+        type=float,
+        default=0.0,
+        metavar="DEG",
+        help="worm angle of the assembly, degrees (default 0)",
+    )
+    parser.add_argument(
+        "--stl-tolerance",
+        type=float,
+        default=0.01,
+        metavar="MM",
+        help="linear deflection of STL/3MF/GLB tessellation, mm (default 0.01)",
+    )
+    parser.add_argument(
+        "--formats",
+        default=DEFAULT_FORMATS,
+        help=f"comma list of {', '.join(FORMATS)} (default {DEFAULT_FORMATS})",
+    )
 
 
 def formats_option(text: str) -> set[str]:
@@ -34,8 +47,11 @@ def formats_option(text: str) -> set[str]:
     chosen = {f.strip().lower() for f in text.split(",") if f.strip()}
     bad = sorted(chosen - set(FORMATS))
     if bad or not chosen:
-        raise DesignError(f"--formats {text!r}: unknown format {bad[0] if bad else '(none)'}; "
-                          f"choose from {', '.join(FORMATS)}", "--formats")
+        raise DesignError(
+            f"--formats {text!r}: unknown format {bad[0] if bad else '(none)'}; "
+            f"choose from {', '.join(FORMATS)}",
+            "--formats",
+        )
     return chosen
 
 
@@ -44,16 +60,21 @@ def run(args, params) -> int:
     passes its audit (:func:`rollerworm.cad.audit.audit_worm`), 1 when it does not."""
     # every option is checked before anything is created or removed
     chosen = formats_option(args.formats)
-    tolerance = number_option(args.stl_tolerance, "--stl-tolerance", 0.0, 10.0, lo_open=True,
-                              unit="mm")
+    tolerance = number_option(
+        args.stl_tolerance, "--stl-tolerance", 0.0, 10.0, lo_open=True, unit="mm"
+    )
     angle = phi1_deg(args.phi1)
     check_out_dir(args.out)
     from tqdm import tqdm
 
     from ..pipelines.build import build_steps, write_build
 
-    bar = tqdm(total=len(build_steps(chosen)), disable=args.quiet or not sys.stderr.isatty(),
-               unit="step", desc="build")
+    bar = tqdm(
+        total=len(build_steps(chosen)),
+        disable=args.quiet or not sys.stderr.isatty(),
+        unit="step",
+        desc="build",
+    )
 
     def progress(name):
         bar.set_postfix_str(name)
@@ -64,14 +85,19 @@ def run(args, params) -> int:
     finally:
         bar.close()
     if not args.quiet:
-        print(f"wrote {len(report['files'])} files to {args.out} in "
-              f"{report['timings']['total_s']:.1f} s (worm {report['worm_volume_mm3']:.1f} mm^3, "
-              f"{report['worm_face_count']} faces, flank deviation "
-              f"{report['max_flank_deviation_mm'] * 1000:.3f} um)")
+        print(
+            f"wrote {len(report['files'])} files to {args.out} in "
+            f"{report['timings']['total_s']:.1f} s (worm {report['worm_volume_mm3']:.1f} mm^3, "
+            f"{report['worm_face_count']} faces, flank deviation "
+            f"{report['max_flank_deviation_mm'] * 1000:.3f} um)"
+        )
     audit = report["worm_audit"]
     if not audit["passed"]:
         # the files stay for inspection; report.json says what failed
-        print(f"rollerworm build: FAIL worm audit: {'; '.join(audit['failures'])} "
-              f"(report.json worm_audit)", file=sys.stderr)
+        print(
+            f"rollerworm build: FAIL worm audit: {'; '.join(audit['failures'])} "
+            f"(report.json worm_audit)",
+            file=sys.stderr,
+        )
         return 1
     return 0

@@ -20,21 +20,46 @@ from .options import assembly_errors, error_option
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``rollerworm check``."""
-    parser.add_argument("--worm", metavar="FILE", default=None,
-                        help="worm solid (.step/.stp or .stl); default: build it from CONFIG")
-    parser.add_argument("--steps", type=int, default=DEFAULT_STEPS,
-                        help=f"worm angle steps over one wheel pitch (default {DEFAULT_STEPS})")
-    parser.add_argument("--tolerance", type=float, default=DEFAULT_TOLERANCE, metavar="MM",
-                        help="tessellation tolerance and allowed penetration, mm "
-                             f"(default {DEFAULT_TOLERANCE})")
-    parser.add_argument("--max-backlash-arcsec", type=float, default=None, metavar="X",
-                        help="backlash limit, arcsec (default 2 tol / (a s_min), see docs)")
-    parser.add_argument("--phase-error-arcsec", type=float, default=0.0, metavar="X",
-                        help="wheel angle error added to the kinematic wheel angle, arcsec")
-    parser.add_argument("--all-booleans", action="store_true",
-                        help="run the manifold boolean for every part whose box meets the worm, "
-                             "not only where the exact triangle test allows contact (slow "
-                             "reference; same result)")
+    parser.add_argument(
+        "--worm",
+        metavar="FILE",
+        default=None,
+        help="worm solid (.step/.stp or .stl); default: build it from CONFIG",
+    )
+    parser.add_argument(
+        "--steps",
+        type=int,
+        default=DEFAULT_STEPS,
+        help=f"worm angle steps over one wheel pitch (default {DEFAULT_STEPS})",
+    )
+    parser.add_argument(
+        "--tolerance",
+        type=float,
+        default=DEFAULT_TOLERANCE,
+        metavar="MM",
+        help=f"tessellation tolerance and allowed penetration, mm (default {DEFAULT_TOLERANCE})",
+    )
+    parser.add_argument(
+        "--max-backlash-arcsec",
+        type=float,
+        default=None,
+        metavar="X",
+        help="backlash limit, arcsec (default 2 tol / (a s_min), see docs)",
+    )
+    parser.add_argument(
+        "--phase-error-arcsec",
+        type=float,
+        default=0.0,
+        metavar="X",
+        help="wheel angle error added to the kinematic wheel angle, arcsec",
+    )
+    parser.add_argument(
+        "--all-booleans",
+        action="store_true",
+        help="run the manifold boolean for every part whose box meets the worm, "
+        "not only where the exact triangle test allows contact (slow "
+        "reference; same result)",
+    )
     error_option(parser)
     parser.add_argument("--json", action="store_true", help="print every step's numbers as JSON")
 
@@ -49,8 +74,7 @@ def check_options(args: argparse.Namespace) -> None:
             an ``--error`` with an unknown name or a value out of its range.
     """
     assembly_errors(args)
-    check_arguments(args.steps, args.tolerance, args.max_backlash_arcsec,
-                    args.phase_error_arcsec)
+    check_arguments(args.steps, args.tolerance, args.max_backlash_arcsec, args.phase_error_arcsec)
     if args.worm is not None:
         worm = Path(args.worm)
         if worm.is_dir():
@@ -64,10 +88,17 @@ def run(args: argparse.Namespace, params) -> int:
     check_options(args)
     from ..pipelines.check import run_check
 
-    result = run_check(params, args.worm, args.steps, args.tolerance, args.max_backlash_arcsec,
-                       args.phase_error_arcsec, assembly_errors(args),
-                       prefilter=not getattr(args, "all_booleans", False),
-                       progress=not args.quiet and sys.stderr.isatty())
+    result = run_check(
+        params,
+        args.worm,
+        args.steps,
+        args.tolerance,
+        args.max_backlash_arcsec,
+        args.phase_error_arcsec,
+        assembly_errors(args),
+        prefilter=not getattr(args, "all_booleans", False),
+        progress=not args.quiet and sys.stderr.isatty(),
+    )
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     elif not args.quiet:
@@ -82,10 +113,14 @@ def run(args: argparse.Namespace, params) -> int:
         print(f"max backlash            {result.describe('backlash')}")
         if result.clearance_play_arcsec[1]:
             lo, hi = result.clearance_play_arcsec
-            print(f"print clearance opens   {lo:.1f} to {hi:.1f} arcsec of play by design "
-                  "(limit includes it)")
-        print(f"rollers in contact      {result.rollers_in_contact.min()}.."
-              f"{result.rollers_in_contact.max()}")
+            print(
+                f"print clearance opens   {lo:.1f} to {hi:.1f} arcsec of play by design "
+                "(limit includes it)"
+            )
+        print(
+            f"rollers in contact      {result.rollers_in_contact.min()}.."
+            f"{result.rollers_in_contact.max()}"
+        )
     for finding in result.failures():
         print(f"rollerworm check: FAIL {finding.describe()}", file=sys.stderr)
     if result.hint:

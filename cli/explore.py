@@ -23,30 +23,67 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     from ..exploration.objectives import DEFAULT_OBJECTIVES, OBJECTIVES
     from ..exploration.search import DEFAULT_BATCH
 
-    parser.add_argument("--space", required=True, metavar="SPACE.toml",
-                        help="searched keys: key = [lo, hi], {range = [lo, hi], step = s} or "
-                             "{choices = [...]}")
-    parser.add_argument("--trials", required=True, type=int, metavar="N",
-                        help="trials of the study in total (a resumed study runs up to N)")
+    parser.add_argument(
+        "--space",
+        required=True,
+        metavar="SPACE.toml",
+        help="searched keys: key = [lo, hi], {range = [lo, hi], step = s} or {choices = [...]}",
+    )
+    parser.add_argument(
+        "--trials",
+        required=True,
+        type=int,
+        metavar="N",
+        help="trials of the study in total (a resumed study runs up to N)",
+    )
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
-    parser.add_argument("--objective", action="append", default=[], metavar="NAME[:max|min]",
-                        help=f"objective (repeatable): {', '.join(OBJECTIVES)}; default "
-                             f"{' '.join(DEFAULT_OBJECTIVES)}")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="existing dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a "
-                             "local cluster)")
-    parser.add_argument("--workers", type=int, metavar="N",
-                        help="worker processes of the local cluster (default: one per core)")
-    parser.add_argument("--verify", type=int, default=0, metavar="K",
-                        help="build and check the K best designs of the Pareto front")
+    parser.add_argument(
+        "--objective",
+        action="append",
+        default=[],
+        metavar="NAME[:max|min]",
+        help=f"objective (repeatable): {', '.join(OBJECTIVES)}; default "
+        f"{' '.join(DEFAULT_OBJECTIVES)}",
+    )
+    parser.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="existing dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)",
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="worker processes of the local cluster (default: one per core)",
+    )
+    parser.add_argument(
+        "--verify",
+        type=int,
+        default=0,
+        metavar="K",
+        help="build and check the K best designs of the Pareto front",
+    )
     parser.add_argument("--seed", type=int, default=0, help="seed of the sampler (default 0)")
-    parser.add_argument("--batch", type=int, default=DEFAULT_BATCH, metavar="B",
-                        help=f"trials proposed at once (default {DEFAULT_BATCH}); the trials "
-                             "depend on the seed and B, not on the workers")
-    parser.add_argument("--torque", type=float, metavar="NM",
-                        help="wheel torque, N m (for hertz_pressure_max, film_parameter_min)")
-    parser.add_argument("--speed", type=float, metavar="RPM",
-                        help="worm speed, rpm (for hertz_pressure_max, film_parameter_min)")
+    parser.add_argument(
+        "--batch",
+        type=int,
+        default=DEFAULT_BATCH,
+        metavar="B",
+        help=f"trials proposed at once (default {DEFAULT_BATCH}); the trials "
+        "depend on the seed and B, not on the workers",
+    )
+    parser.add_argument(
+        "--torque",
+        type=float,
+        metavar="NM",
+        help="wheel torque, N m (for hertz_pressure_max, film_parameter_min)",
+    )
+    parser.add_argument(
+        "--speed",
+        type=float,
+        metavar="RPM",
+        help="worm speed, rpm (for hertz_pressure_max, film_parameter_min)",
+    )
 
 
 def _count(value: int, option: str, lo: int, hi: int) -> int:
@@ -69,17 +106,20 @@ def run(args: argparse.Namespace, params) -> int:
     workers = None
     if args.workers is not None:
         if args.scheduler:
-            raise DesignError("--workers sets the local cluster's size; with --scheduler the "
-                              "cluster's own workers run the trials", "--workers")
+            raise DesignError(
+                "--workers sets the local cluster's size; with --scheduler the "
+                "cluster's own workers run the trials",
+                "--workers",
+            )
         workers = _count(args.workers, "--workers", 1, 256)
     scheduler = check_scheduler_address(args.scheduler) if args.scheduler else None
     from ..load.analysis import LOAD_RANGES
 
     # the load objectives' operating point: the load analysis's own ranges
-    torque = (None if args.torque is None else
-              LOAD_RANGES["torque_nm"].check(args.torque, "torque_nm"))
-    speed = (None if args.speed is None else
-             LOAD_RANGES["speed_rpm"].check(args.speed, "speed_rpm"))
+    torque = (
+        None if args.torque is None else LOAD_RANGES["torque_nm"].check(args.torque, "torque_nm")
+    )
+    speed = None if args.speed is None else LOAD_RANGES["speed_rpm"].check(args.speed, "speed_rpm")
     settings = TrialSettings(torque, speed)
     space = load_space(args.space, params)
     goals = parse_goals(args.objective, settings)
@@ -88,23 +128,30 @@ def run(args: argparse.Namespace, params) -> int:
     resumed = check_resumable(out / STORAGE_FILE, spec)
     from ..pipelines.explore import explore
 
-    result = explore(spec, trials, out, scheduler, workers, verify, args.quiet,
-                     source=str(args.config))
+    result = explore(
+        spec, trials, out, scheduler, workers, verify, args.quiet, source=str(args.config)
+    )
     if not args.quiet:
         s = result.summary
         t = s["trials"]
-        print(f"{'resumed; ' if resumed else ''}{t['finished']} trials on {s['workers']} "
-              f"workers ({s['scheduler']}): {t['complete']} complete, {t['infeasible']} "
-              f"infeasible, {t['failed']} failed; {len(result.ranked)} on the Pareto front")
+        print(
+            f"{'resumed; ' if resumed else ''}{t['finished']} trials on {s['workers']} "
+            f"workers ({s['scheduler']}): {t['complete']} complete, {t['infeasible']} "
+            f"infeasible, {t['failed']} failed; {len(result.ranked)} on the Pareto front"
+        )
         names = [g.name for g in goals]
         for entry in s["pareto_front"][:5]:
-            shown = ", ".join(f"{k} = {v:.5g}" if isinstance(v, float) else f"{k} = {v}"
-                              for k, v in entry["params"].items())
+            shown = ", ".join(
+                f"{k} = {v:.5g}" if isinstance(v, float) else f"{k} = {v}"
+                for k, v in entry["params"].items()
+            )
             values = ", ".join(f"{n} = {entry['values'][n]:.4g}" for n in names)
             print(f"  {entry['rank']}. trial {entry['number']}: {shown}; {values}")
         for v in result.verified:
             verdict = "passed" if v.passed else "FAILED: " + "; ".join(v.failures)
             print(f"  verified rank {v.rank} (trial {v.number}): {verdict}")
-        print(f"wrote {out / 'trials.csv'}, pareto.png, {len(result.ranked)} designs in best/, "
-              "explore.json")
+        print(
+            f"wrote {out / 'trials.csv'}, pareto.png, {len(result.ranked)} designs in best/, "
+            "explore.json"
+        )
     return 0 if all(v.passed for v in result.verified) else 1

@@ -83,8 +83,9 @@ def render(exc: NamedProblem) -> str:
     if exc.argument == "errors":
         from ..contact.errors import AssemblyErrors
 
-        return (f"--error: unknown assembly error {exc.value!r}; known: "
-                + ", ".join(AssemblyErrors.names()))
+        return f"--error: unknown assembly error {exc.value!r}; known: " + ", ".join(
+            AssemblyErrors.names()
+        )
     return f"{flag(exc.argument)} {exc.shown_value} {exc.reason}"
 
 

@@ -30,7 +30,11 @@ def _number(x) -> str:
     if isinstance(x, bool):
         return "yes" if x else "no"
     if isinstance(x, float):
-        return f"{x:.4g}" if abs(x) >= 1e4 or (x and abs(x) < 1e-3) else f"{x:.4f}".rstrip("0").rstrip(".")
+        return (
+            f"{x:.4g}"
+            if abs(x) >= 1e4 or (x and abs(x) < 1e-3)
+            else f"{x:.4f}".rstrip("0").rstrip(".")
+        )
     return str(x)
 
 
@@ -55,8 +59,11 @@ def _value(value, unit: str) -> str:
 
 def format_summary(summary: dict) -> list[str]:
     """The lines ``rollerworm info`` prints for a :func:`describe` summary."""
-    rows = [(_split_unit(k)[0].replace("_", " "), _value(v, _split_unit(k)[1]))
-            for k, v in summary.items() if k != "warnings"]
+    rows = [
+        (_split_unit(k)[0].replace("_", " "), _value(v, _split_unit(k)[1]))
+        for k, v in summary.items()
+        if k != "warnings"
+    ]
     width = max(len(label) for label, _ in rows)
     lines = [f"{label:<{width}}  {value}" for label, value in rows]
     warnings = summary.get("warnings") or []

@@ -17,17 +17,24 @@ from .options import assembly_errors, check_out_dir, error_option
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``rollerworm load``."""
-    parser.add_argument("--torque", required=True, metavar="NM",
-                        help="wheel (output) torque, N m (> 0)")
+    parser.add_argument(
+        "--torque", required=True, metavar="NM", help="wheel (output) torque, N m (> 0)"
+    )
     parser.add_argument("--speed", required=True, metavar="RPM", help="worm speed, 1/min (> 0)")
     parser.add_argument("--out", required=True, metavar="DIR", help="output folder (created)")
-    parser.add_argument("--roller-spin", choices=ROLLER_SPINS, default="fixed",
-                        help="fixed on the wheel (paper) or rolling freely on its pin (a "
-                             "catalogue roller's life needs rolling)")
-    parser.add_argument("--steps", default=24, metavar="N",
-                        help="worm angles over one mesh cycle (default 24)")
-    parser.add_argument("--slices", default=40, metavar="N",
-                        help="slices per contact line (default 40)")
+    parser.add_argument(
+        "--roller-spin",
+        choices=ROLLER_SPINS,
+        default="fixed",
+        help="fixed on the wheel (paper) or rolling freely on its pin (a "
+        "catalogue roller's life needs rolling)",
+    )
+    parser.add_argument(
+        "--steps", default=24, metavar="N", help="worm angles over one mesh cycle (default 24)"
+    )
+    parser.add_argument(
+        "--slices", default=40, metavar="N", help="slices per contact line (default 40)"
+    )
     error_option(parser)
 
 
@@ -47,31 +54,55 @@ def run(args: argparse.Namespace, params) -> int:
 
         bar = tqdm(total=steps, desc="load", unit="angle", file=sys.stderr, leave=False)
     try:
-        done = run_load(params, torque, speed, args.out, errors, args.roller_spin, steps, slices,
-                        progress=bar.update if bar else None)
+        done = run_load(
+            params,
+            torque,
+            speed,
+            args.out,
+            errors,
+            args.roller_spin,
+            steps,
+            slices,
+            progress=bar.update if bar else None,
+        )
     finally:
         if bar:
             bar.close()
     design, result, paths = done.design, done.result, done.paths
     if not args.quiet:
         pm, hm = result.pressure_max, result.film_min
-        print(f"load {torque:g} N m at worm {speed:g} rpm (roller {args.roller_spin}), "
-              f"{steps} worm angles over a mesh cycle"
-              + ("" if result.errors is None else ", assembly errors " + ", ".join(
-                  f"{k}={v:g}" for k, v in result.errors.items() if v)) + ":")
-        print(f"  largest Hertz pressure {result.hertz_pressure_max_mpa:.0f} MPa (roller "
-              f"{pm.roller}, flank {pm.flank}, u = {pm.u_mm:.2f} mm, phi1 = {pm.phi1_deg:.1f} deg;"
-              f" allowable {design.params.allowable_contact_pressure:g})")
-        print(f"  smallest film {result.film_thickness_min_um:.3f} um (u = {hm.u_mm:.2f} mm), "
-              f"film parameter {result.film_parameter_min:.2f}")
-        print(f"  efficiency {result.efficiency_worm_driving:.3f} worm driving, "
-              f"{result.efficiency_wheel_driving:.3f} wheel driving; friction "
-              f"{result.friction_power_w:.2f} W")
+        print(
+            f"load {torque:g} N m at worm {speed:g} rpm (roller {args.roller_spin}), "
+            f"{steps} worm angles over a mesh cycle"
+            + (
+                ""
+                if result.errors is None
+                else ", assembly errors "
+                + ", ".join(f"{k}={v:g}" for k, v in result.errors.items() if v)
+            )
+            + ":"
+        )
+        print(
+            f"  largest Hertz pressure {result.hertz_pressure_max_mpa:.0f} MPa (roller "
+            f"{pm.roller}, flank {pm.flank}, u = {pm.u_mm:.2f} mm, phi1 = {pm.phi1_deg:.1f} deg;"
+            f" allowable {design.params.allowable_contact_pressure:g})"
+        )
+        print(
+            f"  smallest film {result.film_thickness_min_um:.3f} um (u = {hm.u_mm:.2f} mm), "
+            f"film parameter {result.film_parameter_min:.2f}"
+        )
+        print(
+            f"  efficiency {result.efficiency_worm_driving:.3f} worm driving, "
+            f"{result.efficiency_wheel_driving:.3f} wheel driving; friction "
+            f"{result.friction_power_w:.2f} W"
+        )
         if result.life is not None:
             life = result.life
-            print(f"  roller {life.designation}: equivalent load {life.equivalent_load:.0f} N, "
-                  f"L10 {life.l10_million_revolutions:.4g} million revolutions = "
-                  f"{life.l10_hours:.4g} h")
+            print(
+                f"  roller {life.designation}: equivalent load {life.equivalent_load:.0f} N, "
+                f"L10 {life.l10_million_revolutions:.4g} million revolutions = "
+                f"{life.l10_hours:.4g} h"
+            )
         for w in result.warnings:
             print(f"  warning: {w}")
         print(f"wrote {paths[0]}, {', '.join(p.name for p in paths[1:])}")

@@ -14,8 +14,9 @@ from __future__ import annotations
 import argparse
 import math
 import os
+from collections.abc import Iterable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Iterable
+from typing import TYPE_CHECKING, Any
 
 from ..geometry.errors import DesignError
 from ..geometry.numbers import checked_number
@@ -27,8 +28,15 @@ PHI1_LIMIT_DEG = 360.0
 """``--phi1`` must lie in ``[-PHI1_LIMIT_DEG, PHI1_LIMIT_DEG]`` degrees (one worm turn)."""
 
 
-def number_option(value: Any, option: str, lo: float | None = None, hi: float | None = None,
-                  *, lo_open: bool = False, unit: str = "") -> float:
+def number_option(
+    value: Any,
+    option: str,
+    lo: float | None = None,
+    hi: float | None = None,
+    *,
+    lo_open: bool = False,
+    unit: str = "",
+) -> float:
     """Check a numeric option is finite and inside ``lo``..``hi``.
 
     Args:
@@ -84,8 +92,9 @@ def check_out_dir(text: str | os.PathLike) -> Path:
             while not anchor.exists() and anchor != anchor.parent:
                 anchor = anchor.parent
             if not anchor.is_dir():
-                raise DesignError(f"{shown} cannot be created: {str(anchor)!r} is a file, "
-                                  "not a folder", "--out")
+                raise DesignError(
+                    f"{shown} cannot be created: {str(anchor)!r} is a file, not a folder", "--out"
+                )
     except OSError as exc:
         raise DesignError(f"{shown} cannot be used: {exc.strerror or exc}", "--out") from None
     if not os.access(anchor, os.W_OK | os.X_OK):
@@ -103,8 +112,9 @@ def study_param(name: str) -> type:
 
     keys = numeric_keys()
     if name not in keys:
-        raise DesignError(f"--param {name!r} is not a numeric design key; use one of "
-                          f"{', '.join(keys)}", "--param")
+        raise DesignError(
+            f"--param {name!r} is not a numeric design key; use one of {', '.join(keys)}", "--param"
+        )
     return keys[name]
 
 
@@ -129,8 +139,9 @@ def study_values(text: str, name: str) -> tuple[float | int, ...]:
         try:
             x = float(s)
         except ValueError:
-            raise DesignError(f"--values {text!r}: {s.strip()!r} is not a number",
-                              "--values") from None
+            raise DesignError(
+                f"--values {text!r}: {s.strip()!r} is not a number", "--values"
+            ) from None
         if not math.isfinite(x):
             raise DesignError(f"--values {text!r}: {s.strip()!r} is not finite", "--values")
         return x
@@ -164,9 +175,14 @@ def error_option(parser: argparse.ArgumentParser) -> None:
     from ..contact.errors import AssemblyErrors
 
     names = ", ".join(f"{n} ({AssemblyErrors.unit(n)})" for n in AssemblyErrors.names())
-    parser.add_argument("--error", dest="errors", action="append", default=[],
-                        metavar="NAME=VALUE",
-                        help=f"assembly error (repeatable): {names}; all default 0")
+    parser.add_argument(
+        "--error",
+        dest="errors",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help=f"assembly error (repeatable): {names}; all default 0",
+    )
 
 
 def parse_errors(texts: Iterable[str]) -> AssemblyErrors:

@@ -18,11 +18,18 @@ from .options import check_out_dir, phi1_deg, study_values
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``rollerworm sweep``."""
-    parser.add_argument("--param", required=True,
-                        help="design key to vary, e.g. roller_radius, throat_coefficient, "
-                             "centre_distance, roller_count")
-    parser.add_argument("--values", required=True, metavar="START:STOP:STEP|V1,V2,...",
-                        help="values: inclusive range start:stop:step or a comma list")
+    parser.add_argument(
+        "--param",
+        required=True,
+        help="design key to vary, e.g. roller_radius, throat_coefficient, "
+        "centre_distance, roller_count",
+    )
+    parser.add_argument(
+        "--values",
+        required=True,
+        metavar="START:STOP:STEP|V1,V2,...",
+        help="values: inclusive range start:stop:step or a comma list",
+    )
     add_mesh_options(parser)
 
 
@@ -41,16 +48,25 @@ def run(args: argparse.Namespace, params) -> int:
 
         bar = tqdm(total=len(values), desc=f"sweep {args.param}", unit="design", file=sys.stderr)
     try:
-        done = run_sweep(params, args.param, values, phi1, args.roller_spin, args.out,
-                         progress=bar.update if bar else None)
+        done = run_sweep(
+            params,
+            args.param,
+            values,
+            phi1,
+            args.roller_spin,
+            args.out,
+            progress=bar.update if bar else None,
+        )
     finally:
         if bar:
             bar.close()
     result, paths = done.result, done.paths
     if not args.quiet:
         bad = [p for p in result.points if not p.feasible]
-        print(f"{len(result.points) - len(bad)} feasible, {len(bad)} infeasible values of "
-              f"{args.param}; wrote {paths[0]}, {paths[1].name}")
+        print(
+            f"{len(result.points) - len(bad)} feasible, {len(bad)} infeasible values of "
+            f"{args.param}; wrote {paths[0]}, {paths[1].name}"
+        )
         for p in bad:
             print(f"  infeasible {args.param} = {p.value:g}: {p.reason}")
     return 0

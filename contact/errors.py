@@ -8,8 +8,9 @@ frame ``Sn`` (worm axis ``z_n``, wheel axis parallel to ``y_n`` through ``(a, 0,
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Union
+from typing import Any
 
 from ..geometry.errors import ArgumentError
 from ..geometry.numbers import Range, number_problem
@@ -38,8 +39,9 @@ class AssemblyErrors:
             Range [-600, 600] arcsec.
     """
 
-    centre_distance: float = _e("mm", 1.0, "wheel axis moved along x_n, + = farther from the "
-                                "worm axis")
+    centre_distance: float = _e(
+        "mm", 1.0, "wheel axis moved along x_n, + = farther from the worm axis"
+    )
     shaft_angle: float = _e("arcmin", 60.0, "wheel axis turned about x_n: axes at 90 deg + value")
     worm_axial: float = _e("mm", 1.0, "worm moved along its axis, + = +z_n")
     wheel_axial: float = _e("mm", 1.0, "wheel moved along its axis, + = rollers withdraw")
@@ -79,10 +81,11 @@ _FIELDS = {f.name: f for f in dataclasses.fields(AssemblyErrors)}
 
 ERROR_RANGES: dict[str, Range] = {
     n: Range(-AssemblyErrors.limit(n), AssemblyErrors.limit(n), unit=AssemblyErrors.unit(n))
-    for n in AssemblyErrors.names()}
+    for n in AssemblyErrors.names()
+}
 """Allowed value of each assembly error, in its unit: ``[-limit, limit]``."""
 
-ErrorsArgument = Union[Mapping[str, Any], AssemblyErrors, None]
+ErrorsArgument = Mapping[str, Any] | AssemblyErrors | None
 """What the library takes as ``errors``: name -> value, an :class:`AssemblyErrors` or ``None``."""
 
 
@@ -107,8 +110,9 @@ def check_error(name: str, value: Any) -> float:
             line, e.g. ``errors["centre_distance"] 1000.0 (mm) is out of range [-1, 1]``.
     """
     if name not in _FIELDS:
-        raise ArgumentError("errors", name, "is not an assembly error; known: "
-                            + ", ".join(_FIELDS))
+        raise ArgumentError(
+            "errors", name, "is not an assembly error; known: " + ", ".join(_FIELDS)
+        )
     allowed = ERROR_RANGES[name]
     x, reason = number_problem(value, allowed)
     if reason is not None:

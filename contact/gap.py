@@ -79,8 +79,9 @@ class TurnProblem:
         return flank_sign(self.surface.flank)
 
 
-def turn_function(prob: TurnProblem, u: Values, q: Values, p: Values | None = None,
-                  psi: Values | None = None) -> tuple[FloatArray, FloatArray, Geometry]:
+def turn_function(
+    prob: TurnProblem, u: Values, q: Values, p: Values | None = None, psi: Values | None = None
+) -> tuple[FloatArray, FloatArray, Geometry]:
     """``g = s (beta - psi) - alpha_c`` (rad) and the constraint values (mm) at flank points.
 
     Args:
@@ -110,13 +111,15 @@ def turn_function(prob: TurnProblem, u: Values, q: Values, p: Values | None = No
     cos_c = (rho * rho + d.a * d.a - r * r) / (2 * d.a * rho)
     alpha_c = np.arccos(np.clip(cos_c, -1.0, 1.0))
     g = prob.sign * (beta - psi) - alpha_c
-    c = np.stack([h - d.u_min, d.u_max - h, d.tip_radius - rho_w, z1 - s.z_lo, s.z_hi - z1],
-                 axis=-1)
+    c = np.stack(
+        [h - d.u_min, d.u_max - h, d.tip_radius - rho_w, z1 - s.z_lo, s.z_hi - z1], axis=-1
+    )
     return g, c, (x_m, y_m, h)
 
 
-def min_over_q(prob: TurnProblem, u: Values, p: Values,
-               psi: Values) -> tuple[FloatArray, FloatArray, FloatArray]:
+def min_over_q(
+    prob: TurnProblem, u: Values, p: Values, psi: Values
+) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Minimum of ``g`` over ``q`` at each ``u`` (shape of ``p``), constraints as bounds.
 
     Returns:
@@ -179,8 +182,11 @@ def min_turn(prob: TurnProblem) -> Turn:
     _, g_grid, _ = min_over_q(prob, grid[:, None], p[None, :], psi[None, :])
     best = np.argmin(g_grid, axis=0)
     finite = np.isfinite(g_grid)
-    spread = np.where(finite.any(0), np.max(np.where(finite, g_grid, -np.inf), axis=0)
-                      - np.min(g_grid, axis=0), 0.0)
+    spread = np.where(
+        finite.any(0),
+        np.max(np.where(finite, g_grid, -np.inf), axis=0) - np.min(g_grid, axis=0),
+        0.0,
+    )
     lo = grid[np.maximum(best - 1, 0)]
     hi = grid[np.minimum(best + 1, len(grid) - 1)]
     # golden section on [lo, hi], the grid minimum inside
@@ -194,8 +200,12 @@ def min_turn(prob: TurnProblem) -> Turn:
         lo = np.where(left, lo, x1)
         x_new = np.where(left, hi - _INV_PHI * (hi - lo), lo + _INV_PHI * (hi - lo))
         _, f_new, _ = min_over_q(prob, x_new, p, psi)
-        x2, f2, x1, f1 = (np.where(left, x1, x_new), np.where(left, f1, f_new),
-                          np.where(left, x_new, x2), np.where(left, f_new, f2))
+        x2, f2, x1, f1 = (
+            np.where(left, x1, x_new),
+            np.where(left, f1, f_new),
+            np.where(left, x_new, x2),
+            np.where(left, f_new, f2),
+        )
     u = np.where(f1 <= f2, x1, x2)
     # the grid point itself may be best (a flat line or a minimum at a domain end)
     g_best = g_grid[best, np.arange(n)]

@@ -20,12 +20,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..geometry.choices import Layout
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.limits import END_MARGIN
 from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors
-from ..geometry.choices import Layout
 
 ARCMIN = 60 * ARCSEC
 """Radians per arcminute."""
@@ -55,9 +55,14 @@ class Placement:
     def of(cls, design: Design, errors: AssemblyErrors) -> Placement:
         """The model-frame motion of the physical ``errors`` for ``design``'s hand."""
         h = design.hand
-        return cls(da=errors.centre_distance, w=errors.wheel_axial,
-                   gamma=h * errors.shaft_angle * ARCMIN, dz=h * errors.worm_axial,
-                   dR=errors.roller_radius, index=errors.roller_index * ARCSEC)
+        return cls(
+            da=errors.centre_distance,
+            w=errors.wheel_axial,
+            gamma=h * errors.shaft_angle * ARCMIN,
+            dz=h * errors.worm_axial,
+            dR=errors.roller_radius,
+            index=errors.roller_index * ARCSEC,
+        )
 
     def to_wheel(self, points: NDArray[np.float64]) -> NDArray[np.float64]:
         """Points (..., 3) of ``Sn`` mapped to where they sit relative to the nominal wheel.
@@ -117,8 +122,9 @@ def worm_surfaces(design: Design, placement: Placement, split_shift: float = 0.0
         shift = placement.dz + (h * split_shift if index == 1 else 0.0)
         for flank in FLANKS:
             passive = design.layout == Layout.SPLIT and flank != FLANKS[index]
-            out.append(Surface(flank, index, float(offsets.get(flank, 0.0)), lo, hi, shift,
-                               passive))
+            out.append(
+                Surface(flank, index, float(offsets.get(flank, 0.0)), lo, hi, shift, passive)
+            )
     return out
 
 

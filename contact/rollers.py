@@ -52,8 +52,14 @@ SurfaceTurns = tuple[NDArray[np.float64], NDArray[np.intp], Turn, NDArray[np.int
 """``(best, pick, turn, model_roller)`` of :func:`surface_turns`."""
 
 
-def surface_turns(design: Design, placement: Placement, surface: Surface, rollers: Rollers,
-                  steps: int, pitches: int = 1) -> SurfaceTurns:
+def surface_turns(
+    design: Design,
+    placement: Placement,
+    surface: Surface,
+    rollers: Rollers,
+    steps: int,
+    pitches: int = 1,
+) -> SurfaceTurns:
     """Per step: the best turn over the rollers on one surface.
 
     The rollers are solved once over the first pitch, without the index error. Over a whole

@@ -34,11 +34,23 @@ from .placement import ARCMIN
 
 FloatArray = NDArray[np.float64]
 
-UNIT_ERRORS = {"centre_distance": 0.001, "shaft_angle": 1.0, "worm_axial": 0.001,
-               "wheel_axial": 0.001, "roller_radius": 0.001, "roller_index": 1.0}
+UNIT_ERRORS = {
+    "centre_distance": 0.001,
+    "shaft_angle": 1.0,
+    "worm_axial": 0.001,
+    "wheel_axial": 0.001,
+    "roller_radius": 0.001,
+    "roller_index": 1.0,
+}
 """The unit of each sensitivity: 1 um for lengths, 1 arcmin (shaft angle), 1 arcsec (index)."""
-UNIT_NAMES = {"centre_distance": "um", "shaft_angle": "arcmin", "worm_axial": "um",
-              "wheel_axial": "um", "roller_radius": "um", "roller_index": "arcsec"}
+UNIT_NAMES = {
+    "centre_distance": "um",
+    "shaft_angle": "arcmin",
+    "worm_axial": "um",
+    "wheel_axial": "um",
+    "roller_radius": "um",
+    "roller_index": "arcsec",
+}
 
 
 @dataclass(frozen=True)
@@ -96,7 +108,8 @@ class LinearModel:
             "wheel_axial": (np.array([0, 1.0, 0]), None, 0.0),
             "worm_axial": (np.array([0, 0, -1.0]), None, 0.0),
             "shaft_angle": (None, np.array([-ARCMIN, 0, 0]), 0.0),
-            "roller_radius": (None, None, 1.0)}
+            "roller_radius": (None, None, 1.0),
+        }
         turn0: dict[str, FloatArray] = {}
         coef: dict[str, dict[str, FloatArray]] = {}
         valid: dict[str, NDArray[np.bool_]] = {}
@@ -111,19 +124,24 @@ class LinearModel:
             dp = (env.to_worm(p0, p1, phi2 + h) - env.to_worm(p0, p1, phi2 - h)) / (2 * h)
             arm = np.sum(n_n * turned_about_axis(dp, -p1), axis=-1)
             z_lo, z_hi = design.flank_z_range(flank)
-            margin = np.minimum.reduce([design.tip_radius - np.hypot(r1[..., 0], r1[..., 1]),
-                                        r1[..., 2] - z_lo, z_hi - r1[..., 2]])
+            margin = np.minimum.reduce(
+                [
+                    design.tip_radius - np.hypot(r1[..., 0], r1[..., 1]),
+                    r1[..., 2] - z_lo,
+                    z_hi - r1[..., 2],
+                ]
+            )
             inside = margin >= 0
             # the zone's boundary between two samples: interpolate to the margin's zero
             cross = inside[:, 1:] != inside[:, :-1]
-            t = np.clip(margin[:, :-1] / np.where(cross, margin[:, :-1] - margin[:, 1:], 1.0),
-                        0.0, 1.0)
+            t = np.clip(
+                margin[:, :-1] / np.where(cross, margin[:, :-1] - margin[:, 1:], 1.0), 0.0, 1.0
+            )
 
-            def with_edges(x: FloatArray) -> FloatArray:
+            def with_edges(x: FloatArray, t: FloatArray = t) -> FloatArray:
                 return np.concatenate([x, x[:, :-1] + t * (x[:, 1:] - x[:, :-1])], axis=1)
 
-            turn0[flank] = with_edges(np.broadcast_to(design.flank_offset(flank) / arm,
-                                                      arm.shape))
+            turn0[flank] = with_edges(np.broadcast_to(design.flank_offset(flank) / arm, arm.shape))
             coef[flank] = {}
             for name, (move, rot, radial) in unit.items():
                 d_n = np.full(arm.shape, radial)
@@ -156,14 +174,15 @@ class LinearModel:
                 g = np.where(self.j == m, line - sign * index, line) if index else line
                 b = np.full(steps, np.inf)
                 np.minimum.at(b, self.step, g)
-                best[m * steps:(m + 1) * steps] = b
+                best[m * steps : (m + 1) * steps] = b
             te[flank] = sign * best / ARCSEC
         phi1 = np.arange(pitches * steps) * (2 * math.pi / self.design.z1) / steps
         return LinearTca(phi1, te)
 
 
-def linear_tca(design: Design, errors: ErrorsArgument = None, steps: int = 360,
-               n_u: int = 400) -> LinearTca:
+def linear_tca(
+    design: Design, errors: ErrorsArgument = None, steps: int = 360, n_u: int = 400
+) -> LinearTca:
     """First-order transmission error and backlash under small ``errors`` (module docstring).
 
     The contact lines are sampled at ``n_u`` points along the roller body; where a line leaves
@@ -208,13 +227,19 @@ class Sensitivity:
 
     def rows(self) -> list[dict[str, str | float]]:
         """One table row per error kind."""
-        return [dict(error=n, unit=self.units[n],
-                     backlash_max_plus=self.backlash_max[n]["+"],
-                     backlash_max_minus=self.backlash_max[n]["-"],
-                     backlash_min_plus=self.backlash_min[n]["+"],
-                     backlash_min_minus=self.backlash_min[n]["-"],
-                     te_pp_A=self.te_peak_to_peak[n]["A"], te_pp_B=self.te_peak_to_peak[n]["B"])
-                for n in self.units]
+        return [
+            dict(
+                error=n,
+                unit=self.units[n],
+                backlash_max_plus=self.backlash_max[n]["+"],
+                backlash_max_minus=self.backlash_max[n]["-"],
+                backlash_min_plus=self.backlash_min[n]["+"],
+                backlash_min_minus=self.backlash_min[n]["-"],
+                te_pp_A=self.te_peak_to_peak[n]["A"],
+                te_pp_B=self.te_peak_to_peak[n]["B"],
+            )
+            for n in self.units
+        ]
 
 
 def sensitivity(design: Design, steps: int = 90) -> Sensitivity:

@@ -12,7 +12,7 @@ and overlap at others; their distance is the tolerance band of the adjustment.
 from __future__ import annotations
 
 import math
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -34,8 +34,15 @@ _PROBE_MM = 0.01  # first trial shift away from the given one, mm
 _MAX_ITER = 12
 
 
-def _section_turns(design: Design, placement: Placement, rollers: Rollers, steps: int,
-                   shift: float, section: int, pitches: int) -> Turns:
+def _section_turns(
+    design: Design,
+    placement: Placement,
+    rollers: Rollers,
+    steps: int,
+    shift: float,
+    section: int,
+    pitches: int,
+) -> Turns:
     """Flank -> signed turn (rad) per step to first contact on one section's flanks."""
     out = {}
     for s in worm_surfaces(design, placement, shift):
@@ -46,8 +53,9 @@ def _section_turns(design: Design, placement: Placement, rollers: Rollers, steps
     return out
 
 
-def backlash_of_shift(design: Design, errors: AssemblyErrors, steps: int,
-                      fixed: Turns | None = None) -> Callable[[float], FloatArray]:
+def backlash_of_shift(
+    design: Design, errors: AssemblyErrors, steps: int, fixed: Turns | None = None
+) -> Callable[[float], FloatArray]:
     """A function ``shift (mm) -> backlash per step (arcsec)`` for a split design.
 
     Args:
@@ -84,8 +92,7 @@ Reduce = Callable[[FloatArray], float]
 """``np.max`` or ``np.min`` over the steps."""
 
 
-def _model_root(s_a: float, b_a: FloatArray, s_b: float, b_b: FloatArray,
-                which: Reduce) -> float:
+def _model_root(s_a: float, b_a: FloatArray, s_b: float, b_b: FloatArray, which: Reduce) -> float:
     """Root of ``which`` (max or min over steps) of the per-step secant lines through two shifts."""
     slope = (b_b - b_a) / (s_b - s_a)
     lo, hi = -1.0, 1.0
@@ -98,8 +105,7 @@ def _model_root(s_a: float, b_a: FloatArray, s_b: float, b_b: FloatArray,
     return 0.5 * (lo + hi)
 
 
-def _roots(func: Callable[[float], FloatArray], s0: float,
-           b0: FloatArray) -> tuple[float, float]:
+def _roots(func: Callable[[float], FloatArray], s0: float, b0: FloatArray) -> tuple[float, float]:
     """Shifts where the largest and the smallest backlash over the cycle are zero.
 
     Each step's backlash is nearly linear in the shift: a secant line per step through the two
@@ -121,9 +127,13 @@ def _roots(func: Callable[[float], FloatArray], s0: float,
     return out[0], out[1]
 
 
-def zero_backlash_shift(design: Design, errors: AssemblyErrors, steps: int, shift: float,
-                        sections: dict[tuple[int, str], FloatArray]
-                        ) -> tuple[float, tuple[float, float]]:
+def zero_backlash_shift(
+    design: Design,
+    errors: AssemblyErrors,
+    steps: int,
+    shift: float,
+    sections: dict[tuple[int, str], FloatArray],
+) -> tuple[float, tuple[float, float]]:
     """The shift of section B that takes the largest backlash to zero, and the band.
 
     Args:

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..geometry.choices import flank_sign
+from ..geometry.choices import Layout, flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.errors import ArgumentError
@@ -34,12 +34,19 @@ from ..geometry.rules import as_design
 from ..geometry.units import ARCSEC, finite_or_none
 from ..geometry.wheel import roller_number
 from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
-from .gap import (CONSTRAINTS, EDGE_TOL_MM, Turn, TurnProblem, min_over_q, min_turn,
-                  turn_function, u_grid)
+from .gap import (
+    CONSTRAINTS,
+    EDGE_TOL_MM,
+    Turn,
+    TurnProblem,
+    min_over_q,
+    min_turn,
+    turn_function,
+    u_grid,
+)
 from .placement import Placement, Surface, worm_surfaces
 from .rollers import Rollers, surface_turns
 from .split import zero_backlash_shift
-from ..geometry.choices import Layout
 
 FloatArray = NDArray[np.float64]
 
@@ -131,14 +138,24 @@ class TcaResult:
         """The JSON summary ``rollerworm tca`` prints (``null`` where a flank has no contact)."""
         num = finite_or_none
         out: dict[str, Any] = dict(
-            backlash_arcsec=dict(min=num(self.backlash_min_arcsec),
-                                 max=num(self.backlash_max_arcsec)),
-            transmission_error_arcsec={f: dict(peak_to_peak=num(v),
-                                               min=num(self.te_arcsec[f].min()),
-                                               max=num(self.te_arcsec[f].max()))
-                                       for f, v in self.te_peak_to_peak_arcsec.items()},
-            jammed=self.jammed, edge_contact=self.edge_contact, errors=self.errors.as_dict(),
-            split_shift_mm=self.split_shift_mm, steps=len(self.phi1), layout=self.layout)
+            backlash_arcsec=dict(
+                min=num(self.backlash_min_arcsec), max=num(self.backlash_max_arcsec)
+            ),
+            transmission_error_arcsec={
+                f: dict(
+                    peak_to_peak=num(v),
+                    min=num(self.te_arcsec[f].min()),
+                    max=num(self.te_arcsec[f].max()),
+                )
+                for f, v in self.te_peak_to_peak_arcsec.items()
+            },
+            jammed=self.jammed,
+            edge_contact=self.edge_contact,
+            errors=self.errors.as_dict(),
+            split_shift_mm=self.split_shift_mm,
+            steps=len(self.phi1),
+            layout=self.layout,
+        )
         if self.zero_backlash_shift_mm is not None:
             out["zero_backlash_shift_mm"] = self.zero_backlash_shift_mm
             out["shift_range_mm"] = list(self.shift_range_mm or ())
@@ -155,13 +172,22 @@ def check_errors(design: Design, errors: AssemblyErrors) -> None:
     """
     floor = -END_MARGIN * design.R
     if errors.wheel_axial <= floor:
-        raise ArgumentError('errors["wheel_axial"]', errors.wheel_axial,
-                            f"puts the roller ends on the groove floor (must be > {floor:.4g} "
-                            f"mm, -{END_MARGIN:g} R)", "mm", f"{errors.wheel_axial:g}")
+        raise ArgumentError(
+            'errors["wheel_axial"]',
+            errors.wheel_axial,
+            f"puts the roller ends on the groove floor (must be > {floor:.4g} "
+            f"mm, -{END_MARGIN:g} R)",
+            "mm",
+            f"{errors.wheel_axial:g}",
+        )
     if errors.roller_radius <= -design.R:
-        raise ArgumentError('errors["roller_radius"]', errors.roller_radius,
-                            f"leaves no roller (R = {design.R:g} mm)", "mm",
-                            f"{errors.roller_radius:g}")
+        raise ArgumentError(
+            'errors["roller_radius"]',
+            errors.roller_radius,
+            f"leaves no roller (R = {design.R:g} mm)",
+            "mm",
+            f"{errors.roller_radius:g}",
+        )
 
 
 def check_steps(steps: Any) -> int:
@@ -171,8 +197,11 @@ def check_steps(steps: Any) -> int:
         ArgumentError: Naming ``steps`` unless an integer in ``1..MAX_STEPS``.
     """
     allowed = TCA_RANGES["steps"]
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) \
-            or not allowed.contains(float(steps)):
+    if (
+        isinstance(steps, bool)
+        or not isinstance(steps, (int, np.integer))
+        or not allowed.contains(float(steps))
+    ):
         raise ArgumentError("steps", steps, f"is out of range {allowed.text()}")
     return int(steps)
 
@@ -192,11 +221,17 @@ def check_split_shift(shift: Any, layout: str | None = None) -> float:
     if reason == "is not a number":
         raise ArgumentError("split_shift", shift, reason)
     if reason is not None:  # NaN and inf read as out of range
-        raise ArgumentError("split_shift", shift,
-                            f"is out of range {allowed.text()} {allowed.unit}", allowed.unit)
+        raise ArgumentError(
+            "split_shift", shift, f"is out of range {allowed.text()} {allowed.unit}", allowed.unit
+        )
     if x and layout is not None and layout != Layout.SPLIT:
-        raise ArgumentError("split_shift", x, f"needs layout = split (the design is {layout})",
-                            allowed.unit, f"{x:g}")
+        raise ArgumentError(
+            "split_shift",
+            x,
+            f"needs layout = split (the design is {layout})",
+            allowed.unit,
+            f"{x:g}",
+        )
     return x
 
 
@@ -217,8 +252,14 @@ class _FlankTurns:
     sections: dict[tuple[int, str], FloatArray]
 
 
-def _per_flank(design: Design, placement: Placement, surfaces: list[Surface], rollers: Rollers,
-               steps: int, pitches: int = 1) -> _FlankTurns:
+def _per_flank(
+    design: Design,
+    placement: Placement,
+    surfaces: list[Surface],
+    rollers: Rollers,
+    steps: int,
+    pitches: int = 1,
+) -> _FlankTurns:
     """Per flank the first contact at each step over every section's surface of that flank."""
     out = _FlankTurns({}, {})
     for flank in FLANKS:
@@ -238,9 +279,13 @@ def _per_flank(design: Design, placement: Placement, surfaces: list[Surface], ro
     return out
 
 
-def tca(design: Design | DriveParams, errors: ErrorsArgument = None,
-        steps: int = DEFAULT_STEPS, split_shift: float = 0.0,
-        find_shift: bool = True) -> TcaResult:
+def tca(
+    design: Design | DriveParams,
+    errors: ErrorsArgument = None,
+    steps: int = DEFAULT_STEPS,
+    split_shift: float = 0.0,
+    find_shift: bool = True,
+) -> TcaResult:
     """Tooth contact analysis of ``design`` under assembly ``errors`` over one wheel pitch.
 
     Args:
@@ -305,18 +350,38 @@ def tca(design: Design | DriveParams, errors: ErrorsArgument = None,
     zero_shift: float | None = None
     shift_range: tuple[float, float] | None = None
     if design.layout == Layout.SPLIT and find_shift:
-        zero_shift, shift_range = zero_backlash_shift(design, errors, steps, split_shift,
-                                                      solved.sections)
-    return TcaResult(phi1, te, backlash, roller, u_mm, theta, edge, kind, errors,
-                     float(split_shift), zero_shift, shift_range, design.layout)
+        zero_shift, shift_range = zero_backlash_shift(
+            design, errors, steps, split_shift, solved.sections
+        )
+    return TcaResult(
+        phi1,
+        te,
+        backlash,
+        roller,
+        u_mm,
+        theta,
+        edge,
+        kind,
+        errors,
+        float(split_shift),
+        zero_shift,
+        shift_range,
+        design.layout,
+    )
 
 
 ContactGap = tuple[int, FloatArray, FloatArray]
 """One roller's line of :func:`contact_gaps`: roller number, heights on it (mm), gaps (mm)."""
 
 
-def contact_gaps(design: Design | DriveParams, errors: ErrorsArgument, phi1: float,
-                 flank: str, n_u: int = 41, split_shift: float = 0.0) -> list[ContactGap]:
+def contact_gaps(
+    design: Design | DriveParams,
+    errors: ErrorsArgument,
+    phi1: float,
+    flank: str,
+    n_u: int = 41,
+    split_shift: float = 0.0,
+) -> list[ContactGap]:
     """Initial normal gap along each roller's contact line, relative to the first contact.
 
     The wheel is turned to its first contact with ``flank`` at worm angle ``phi1`` (the

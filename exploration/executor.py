@@ -14,7 +14,8 @@ from __future__ import annotations
 import logging
 import os
 import re
-from typing import Any, Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
+from typing import Any
 
 from ..geometry.errors import ArgumentError, RollerwormError
 
@@ -63,8 +64,9 @@ def check_scheduler_address(text: str) -> str:
     if "://" not in address:
         address = f"tcp://{address}"
     if not _ADDRESS.match(address):
-        raise ArgumentError("scheduler", text, "is not a scheduler address such as "
-                            "tcp://127.0.0.1:8786")
+        raise ArgumentError(
+            "scheduler", text, "is not a scheduler address such as tcp://127.0.0.1:8786"
+        )
     return address
 
 
@@ -96,11 +98,16 @@ class Executor:
             # distributed's nannies set MALLOC_TRIM_THRESHOLD_=65536 in their workers, which
             # fixes glibc's mmap threshold at 128 KiB: every large array of a design
             # resolution is then mapped and unmapped afresh, and a trial takes 1.5x as long
-            with dask.config.set({"distributed.nanny.pre-spawn-environ."
-                                  "MALLOC_TRIM_THRESHOLD_": None}):
-                self.cluster = LocalCluster(n_workers=workers or default_workers(),
-                                            threads_per_worker=1, processes=True,
-                                            dashboard_address=":0", silence_logs=logging.ERROR)
+            with dask.config.set(
+                {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}
+            ):
+                self.cluster = LocalCluster(
+                    n_workers=workers or default_workers(),
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=":0",
+                    silence_logs=logging.ERROR,
+                )
             self.client = Client(self.cluster)
             return
         address = check_scheduler_address(scheduler)
@@ -112,8 +119,11 @@ class Executor:
             self.client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
         except TimeoutError:
             self.client.close()
-            raise ClusterError(scheduler, f"has no worker after {CONNECT_TIMEOUT_S:g} s; start "
-                               f"one with 'dask worker {address}'") from None
+            raise ClusterError(
+                scheduler,
+                f"has no worker after {CONNECT_TIMEOUT_S:g} s; start "
+                f"one with 'dask worker {address}'",
+            ) from None
 
     @property
     def address(self) -> str:

@@ -32,22 +32,22 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Literal
+from typing import Literal
 
 import numpy as np
 
+from ..geometry.choices import RollerSpin
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
 from ..geometry.meshing import rollers_in_mesh_over_pitch
 from ..geometry.performance import analyze_mesh
-from ..geometry.choices import RollerSpin
 
 N_PHI1 = 8
 """Worm angles, evenly spread over one wheel pitch, at which the contact lines are analysed."""
 
-DIRECTIONS: dict[str, Literal["maximize", "minimize"]] = {"max": "maximize",
-                                                         "min": "minimize"}
+DIRECTIONS: dict[str, Literal["maximize", "minimize"]] = {"max": "maximize", "min": "minimize"}
 
 
 @dataclass(frozen=True)
@@ -76,8 +76,10 @@ class Measures:
     def analyses(self):
         """:func:`~rollerworm.geometry.performance.analyze_mesh` at :data:`N_PHI1` worm angles."""
         pitch = 2 * math.pi / self.design.z1
-        return [analyze_mesh(self.design, pitch * k / N_PHI1, self.settings.roller_spin)
-                for k in range(N_PHI1)]
+        return [
+            analyze_mesh(self.design, pitch * k / N_PHI1, self.settings.roller_spin)
+            for k in range(N_PHI1)
+        ]
 
     @functools.cached_property
     def lines(self):
@@ -89,8 +91,13 @@ class Measures:
         """The load analysis at the settings' torque and speed (issue 15's module)."""
         from ..load.analysis import load_analysis
 
-        return load_analysis(self.design, self.settings.torque_nm, self.settings.speed_rpm,
-                             errors=None, roller_spin=self.settings.roller_spin)
+        return load_analysis(
+            self.design,
+            self.settings.torque_nm,
+            self.settings.speed_rpm,
+            errors=None,
+            roller_spin=self.settings.roller_spin,
+        )
 
     @functools.cached_property
     def sensitivity(self):
@@ -111,8 +118,10 @@ def _lubrication_angle_mean(m: Measures) -> float:
 
 
 def _induced_curvature_max(m: Measures) -> float:
-    return max((float(line.values["induced_curvature"].max()) for line in m.lines
-                if line.u.size), default=float("nan"))
+    return max(
+        (float(line.values["induced_curvature"].max()) for line in m.lines if line.u.size),
+        default=float("nan"),
+    )
 
 
 @dataclass(frozen=True)
@@ -136,26 +145,62 @@ class Objective:
     needs_load: bool = False
 
 
-OBJECTIVES = {o.name: o for o in (
-    Objective("rollers_in_mesh_min", "", "max", "fewest rollers in mesh",
-              lambda m: float(rollers_in_mesh_over_pitch(m.design).min)),
-    Objective("lubrication_angle_mean", "deg", "max", "mean lubrication angle",
-              _lubrication_angle_mean),
-    Objective("induced_curvature_max", "1/mm", "min", "largest induced curvature",
-              _induced_curvature_max),
-    Objective("worm_length", "mm", "min", "worm length", lambda m: float(m.design.worm_length)),
-    Objective("backlash_sensitivity", "", "min", "largest backlash sensitivity",
-              lambda m: float(m.sensitivity.max_backlash_sensitivity)),
-    Objective("hertz_pressure_max", "MPa", "min", "largest Hertz pressure",
-              lambda m: float(m.load.hertz_pressure_max_mpa),
-              needs_load=True),
-    Objective("film_parameter_min", "", "max", "smallest film parameter",
-              lambda m: float(m.load.film_parameter_min),
-              needs_load=True),
-)}
+OBJECTIVES = {
+    o.name: o
+    for o in (
+        Objective(
+            "rollers_in_mesh_min",
+            "",
+            "max",
+            "fewest rollers in mesh",
+            lambda m: float(rollers_in_mesh_over_pitch(m.design).min),
+        ),
+        Objective(
+            "lubrication_angle_mean",
+            "deg",
+            "max",
+            "mean lubrication angle",
+            _lubrication_angle_mean,
+        ),
+        Objective(
+            "induced_curvature_max",
+            "1/mm",
+            "min",
+            "largest induced curvature",
+            _induced_curvature_max,
+        ),
+        Objective("worm_length", "mm", "min", "worm length", lambda m: float(m.design.worm_length)),
+        Objective(
+            "backlash_sensitivity",
+            "",
+            "min",
+            "largest backlash sensitivity",
+            lambda m: float(m.sensitivity.max_backlash_sensitivity),
+        ),
+        Objective(
+            "hertz_pressure_max",
+            "MPa",
+            "min",
+            "largest Hertz pressure",
+            lambda m: float(m.load.hertz_pressure_max_mpa),
+            needs_load=True,
+        ),
+        Objective(
+            "film_parameter_min",
+            "",
+            "max",
+            "smallest film parameter",
+            lambda m: float(m.load.film_parameter_min),
+            needs_load=True,
+        ),
+    )
+}
 
-DEFAULT_OBJECTIVES = ("rollers_in_mesh_min:max", "lubrication_angle_mean:max",
-                      "induced_curvature_max:min")
+DEFAULT_OBJECTIVES = (
+    "rollers_in_mesh_min:max",
+    "lubrication_angle_mean:max",
+    "induced_curvature_max:min",
+)
 
 
 @dataclass(frozen=True)
@@ -205,18 +250,24 @@ def parse_goals(texts, settings: TrialSettings) -> tuple[Goal, ...]:
         name, sep, direction = text.partition(":")
         name = name.strip()
         if name not in OBJECTIVES:
-            raise DesignError(f"--objective {text!r}: unknown objective {name!r}; use one of "
-                              f"{', '.join(OBJECTIVES)}", "--objective")
+            raise DesignError(
+                f"--objective {text!r}: unknown objective {name!r}; use one of "
+                f"{', '.join(OBJECTIVES)}",
+                "--objective",
+            )
         objective = OBJECTIVES[name]
         direction = direction.strip() if sep else objective.direction
         if direction not in DIRECTIONS:
-            raise DesignError(f"--objective {text!r}: direction {direction!r} is not max or min",
-                              "--objective")
+            raise DesignError(
+                f"--objective {text!r}: direction {direction!r} is not max or min", "--objective"
+            )
         if any(g.name == name for g in goals):
             raise DesignError(f"--objective {name} is given twice", "--objective")
         if objective.needs_load:
-            for option, value in (("--torque", settings.torque_nm),
-                                  ("--speed", settings.speed_rpm)):
+            for option, value in (
+                ("--torque", settings.torque_nm),
+                ("--speed", settings.speed_rpm),
+            ):
                 if value is None:
                     raise DesignError(f"objective {name} needs {option}", option)
         goals.append(Goal(name, direction))

@@ -23,9 +23,9 @@ from __future__ import annotations
 
 import json
 import warnings
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Callable
 
 from ..geometry.errors import DesignError
 from ..geometry.params import DriveParams
@@ -66,10 +66,15 @@ class SearchSpec:
 
     def identity(self) -> dict:
         """JSON-ready record of the spec, kept with the study to refuse a mismatched resume."""
-        return {"config": {k: getattr(self.base, k) for k in self.base.keys()},
-                "space": self.space.describe(), "objectives": [g.text for g in self.goals],
-                "settings": asdict(self.settings), "seed": self.seed, "batch": self.batch,
-                "startup_trials": self.startup_trials}
+        return {
+            "config": {k: getattr(self.base, k) for k in self.base.keys()},
+            "space": self.space.describe(),
+            "objectives": [g.text for g in self.goals],
+            "settings": asdict(self.settings),
+            "seed": self.seed,
+            "batch": self.batch,
+            "startup_trials": self.startup_trials,
+        }
 
 
 def distribution(dim: Dimension):
@@ -88,8 +93,11 @@ def _sampler(spec: SearchSpec, number: int):
     """The sampler proposing trial ``number``: seeded by the study seed and the number."""
     import optuna
 
-    return optuna.samplers.TPESampler(seed=(spec.seed * 1_000_003 + number) % 2**32,
-                                      multivariate=True, n_startup_trials=spec.startup_trials)
+    return optuna.samplers.TPESampler(
+        seed=(spec.seed * 1_000_003 + number) % 2**32,
+        multivariate=True,
+        n_startup_trials=spec.startup_trials,
+    )
 
 
 def _quiet_optuna():
@@ -115,8 +123,9 @@ def _storage(path: Path):
     import optuna
 
     path = Path(path).resolve()
-    return optuna.storages.RDBStorage(f"sqlite:///{path}",
-                                      engine_kwargs={"creator": lambda: _connect(path)})
+    return optuna.storages.RDBStorage(
+        f"sqlite:///{path}", engine_kwargs={"creator": lambda: _connect(path)}
+    )
 
 
 def check_resumable(path: str | Path, spec: SearchSpec) -> bool:
@@ -138,15 +147,19 @@ def check_resumable(path: str | Path, spec: SearchSpec) -> bool:
     try:
         study = optuna.load_study(study_name=STUDY_NAME, storage=_storage(path))
     except Exception as exc:  # noqa: BLE001 - a foreign or damaged file
-        raise DesignError(f"--out: {str(path)!r} is not a rollerworm study ({exc}); give a new "
-                          "--out", "--out") from None
+        raise DesignError(
+            f"--out: {str(path)!r} is not a rollerworm study ({exc}); give a new --out", "--out"
+        ) from None
     stored = study.user_attrs.get(_IDENTITY)
     mine = json.loads(json.dumps(spec.identity()))
     if stored != mine:
         field = next((k for k in mine if (stored or {}).get(k) != mine[k]), "identity")
-        raise DesignError(f"--out: {str(path.parent)!r} holds a study with other {field} "
-                          f"({json.dumps((stored or {}).get(field))[:120]}); resume with the "
-                          "same options or give a new --out", "--out")
+        raise DesignError(
+            f"--out: {str(path.parent)!r} holds a study with other {field} "
+            f"({json.dumps((stored or {}).get(field))[:120]}); resume with the "
+            "same options or give a new --out",
+            "--out",
+        )
     return True
 
 
@@ -165,21 +178,30 @@ def _result(trial, outcomes: dict) -> TrialResult:
     """
     attrs = outcomes.get(_outcome_key(trial.number), trial.user_attrs.get(_OUTCOME, {}))
     state = Outcome(attrs.get("state", COMPLETE if trial.values else FAILED))
-    return TrialResult(trial.number, dict(trial.params), state,
-                       tuple(trial.values) if state == COMPLETE else None,
-                       attrs.get("reason", ""), attrs.get("seconds", 0.0))
+    return TrialResult(
+        trial.number,
+        dict(trial.params),
+        state,
+        tuple(trial.values) if state == COMPLETE else None,
+        attrs.get("reason", ""),
+        attrs.get("seconds", 0.0),
+    )
 
 
 def stored_results(study) -> list[TrialResult]:
     """The :class:`TrialResult` of every finished trial of an optuna ``study``, by number."""
     outcomes = study.user_attrs
-    return [_result(t, outcomes) for t in study.get_trials(deepcopy=False)
-            if t.state.is_finished()]
+    return [_result(t, outcomes) for t in study.get_trials(deepcopy=False) if t.state.is_finished()]
 
 
-def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
-               progress: Callable[[TrialResult], None] | None = None,
-               on_batch: Callable[[list[TrialResult]], None] | None = None) -> list[TrialResult]:
+def run_search(
+    spec: SearchSpec,
+    trials: int,
+    storage: str | Path,
+    executor,
+    progress: Callable[[TrialResult], None] | None = None,
+    on_batch: Callable[[list[TrialResult]], None] | None = None,
+) -> list[TrialResult]:
     """Run (or resume) the search until ``trials`` trials are finished.
 
     Args:
@@ -199,8 +221,11 @@ def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
 
     _quiet_optuna()
     study = optuna.create_study(
-        study_name=STUDY_NAME, storage=_storage(Path(storage)), load_if_exists=True,
-        directions=[DIRECTIONS[g.direction] for g in spec.goals])
+        study_name=STUDY_NAME,
+        storage=_storage(Path(storage)),
+        load_if_exists=True,
+        directions=[DIRECTIONS[g.direction] for g in spec.goals],
+    )
     if _IDENTITY not in study.user_attrs:
         study.set_user_attr(_IDENTITY, spec.identity())
     dists = {d.key: distribution(d) for d in spec.space.dimensions}
@@ -219,19 +244,27 @@ def run_search(spec: SearchSpec, trials: int, storage: str | Path, executor,
             study.ask(fixed_distributions=dists)
             asked += 1
         batch = [t for t in study.get_trials(deepcopy=False)[start:stop] if t.number not in done]
-        futures = {executor.submit(evaluate_trial, t.number, spec.base, dict(t.params),
-                                   spec.goals, spec.settings): t for t in batch}
+        futures = {
+            executor.submit(
+                evaluate_trial, t.number, spec.base, dict(t.params), spec.goals, spec.settings
+            ): t
+            for t in batch
+        }
         results = {}
         for future in executor.as_completed(futures):
             t = futures[future]
             error = task_error(future)
-            results[t.number] = (future.result() if error is None else
-                                 TrialResult(t.number, dict(t.params), FAILED, reason=error))
+            results[t.number] = (
+                future.result()
+                if error is None
+                else TrialResult(t.number, dict(t.params), FAILED, reason=error)
+            )
         for t in batch:  # told in trial order: the next batch sees the same study
             r = results[t.number]
             # one user attribute of the study, one commit, keyed by the trial's number
-            study.set_user_attr(_outcome_key(t.number),
-                                {"state": r.state, "reason": r.reason, "seconds": r.seconds})
+            study.set_user_attr(
+                _outcome_key(t.number), {"state": r.state, "reason": r.reason, "seconds": r.seconds}
+            )
             if r.state == COMPLETE and r.values is not None:
                 study.tell(t.number, list(r.values))
             else:

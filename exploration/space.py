@@ -17,9 +17,10 @@ from __future__ import annotations
 
 import math
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 from ..geometry.errors import DesignError
 from ..geometry.params import DriveParams
@@ -51,8 +52,12 @@ class Dimension:
         """JSON-ready form, as written in ``explore.json`` and kept with the study."""
         if self.choices:
             return {"key": self.key, "choices": list(self.choices)}
-        return {"key": self.key, "range": [self.low, self.high], "step": self.step,
-                "integer": self.integer}
+        return {
+            "key": self.key,
+            "range": [self.low, self.high],
+            "step": self.step,
+            "integer": self.integer,
+        }
 
 
 @dataclass(frozen=True)
@@ -94,8 +99,7 @@ def _check_value(base: DriveParams, where: str, key: str, value, what: str) -> N
 
 
 def _range(base: DriveParams, where: str, key: str, ends, step) -> Dimension:
-    if (not isinstance(ends, list) or len(ends) != 2
-            or not all(_is_number(x) for x in ends)):
+    if not isinstance(ends, list) or len(ends) != 2 or not all(_is_number(x) for x in ends):
         _fail(where, key, f"= {ends!r}: a range is two numbers [lo, hi]; {_FORMS}")
     lo, hi = ends
     if not all(math.isfinite(x) for x in ends):
@@ -103,8 +107,11 @@ def _range(base: DriveParams, where: str, key: str, ends, step) -> Dimension:
     if lo > hi:
         _fail(where, key, f"range [{lo!r}, {hi!r}] is reversed (lo > hi)")
     if lo == hi:
-        _fail(where, key, f"range [{lo!r}, {hi!r}] is empty (lo = hi); set the key in CONFIG "
-                          "to fix it")
+        _fail(
+            where,
+            key,
+            f"range [{lo!r}, {hi!r}] is empty (lo = hi); set the key in CONFIG to fix it",
+        )
     for name, x in (("low end", lo), ("high end", hi)):
         _check_value(base, where, key, x, name)
     integer = isinstance(lo, int) and isinstance(hi, int)
@@ -116,8 +123,11 @@ def _range(base: DriveParams, where: str, key: str, ends, step) -> Dimension:
         if count < 1 - 1e-9:
             _fail(where, key, f"step {step!r} is longer than the range [{lo!r}, {hi!r}]")
         if abs(count - round(count)) > 1e-9 * max(1.0, count):
-            _fail(where, key, f"step {step!r} does not divide the range [{lo!r}, {hi!r}] "
-                              f"({count:.6g} steps)")
+            _fail(
+                where,
+                key,
+                f"step {step!r} does not divide the range [{lo!r}, {hi!r}] ({count:.6g} steps)",
+            )
     return Dimension(key, lo, hi, step, integer)
 
 
@@ -133,8 +143,9 @@ def _choices(base: DriveParams, where: str, key: str, choices) -> Dimension:
     return Dimension(key, choices=tuple(choices))
 
 
-def space_from_mapping(values: Mapping[str, Any], base: DriveParams,
-                       source: str = "SPACE") -> Space:
+def space_from_mapping(
+    values: Mapping[str, Any], base: DriveParams, source: str = "SPACE"
+) -> Space:
     """Check a parsed space file against the design keys.
 
     Args:
@@ -157,13 +168,13 @@ def space_from_mapping(values: Mapping[str, Any], base: DriveParams,
     dims = []
     for key, entry in values.items():
         if key not in known:
-            raise DesignError(f"{where}: unknown design key {key!r}; known: "
-                              f"{', '.join(known)}", key)
+            raise DesignError(
+                f"{where}: unknown design key {key!r}; known: {', '.join(known)}", key
+            )
         if isinstance(entry, dict):
             extra = sorted(set(entry) - {"range", "step", "choices"})
             if extra or ("range" in entry) == ("choices" in entry):
-                what = (f"unknown field {extra[0]!r}" if extra
-                        else "give one of range or choices")
+                what = f"unknown field {extra[0]!r}" if extra else "give one of range or choices"
                 _fail(where, key, f"= {entry!r}: {what}; {_FORMS}")
             if "choices" in entry:
                 if "step" in entry:

@@ -3,8 +3,8 @@
 :func:`evaluate_trial` is the task a dask worker runs. It never raises for a design that
 cannot work: a :class:`~rollerworm.geometry.errors.DesignError` (from the design rules or from
 an objective) or an :class:`~rollerworm.geometry.errors.ArgumentError` (an operating point the
-load analysis refuses) makes the trial *infeasible* and keeps the reason; any other exception makes it
-*failed* with the exception's type and message.
+load analysis refuses) makes the trial *infeasible* and keeps the reason; any other exception
+makes it *failed* with the exception's type and message.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ from ..geometry.errors import ArgumentError, DesignError
 from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from .objectives import Goal, TrialSettings, evaluate_goals
+
 
 class Outcome(StrEnum):
     """How a trial ended (its value is what ``trials.csv`` and ``explore.json`` show)."""
@@ -51,10 +52,15 @@ class TrialResult:
     reason: str = ""
     seconds: float = 0.0
 
-    def same_outcome(self, other: "TrialResult") -> bool:
+    def same_outcome(self, other: TrialResult) -> bool:
         """Same number, parameters, state, values and reason (the wall time aside)."""
-        return ((self.number, self.params, self.state, self.values, self.reason)
-                == (other.number, other.params, other.state, other.values, other.reason))
+        return (self.number, self.params, self.state, self.values, self.reason) == (
+            other.number,
+            other.params,
+            other.state,
+            other.values,
+            other.reason,
+        )
 
 
 def design_params(base: DriveParams, params: dict) -> DriveParams:
@@ -62,8 +68,9 @@ def design_params(base: DriveParams, params: dict) -> DriveParams:
     return base.replace(**params)
 
 
-def evaluate_trial(number: int, base: DriveParams, params: dict, goals: tuple[Goal, ...],
-                   settings: TrialSettings) -> TrialResult:
+def evaluate_trial(
+    number: int, base: DriveParams, params: dict, goals: tuple[Goal, ...], settings: TrialSettings
+) -> TrialResult:
     """Resolve the design of one candidate and compute its objectives.
 
     Args:
@@ -80,8 +87,9 @@ def evaluate_trial(number: int, base: DriveParams, params: dict, goals: tuple[Go
     started = time.perf_counter()
 
     def result(state, values=None, reason=""):
-        return TrialResult(number, dict(params), state, values, reason,
-                           round(time.perf_counter() - started, 4))
+        return TrialResult(
+            number, dict(params), state, values, reason, round(time.perf_counter() - started, 4)
+        )
 
     try:
         design = resolve(design_params(base, params))

@@ -45,8 +45,14 @@ class Verification:
     seconds: float
 
 
-def verify_design(number: int, rank: int, base: DriveParams, params: dict,
-                  steps: int = DEFAULT_STEPS, tolerance: float = DEFAULT_TOLERANCE) -> Verification:
+def verify_design(
+    number: int,
+    rank: int,
+    base: DriveParams,
+    params: dict,
+    steps: int = DEFAULT_STEPS,
+    tolerance: float = DEFAULT_TOLERANCE,
+) -> Verification:
     """Build, audit and check one design (the task a worker runs).
 
     Args:
@@ -68,8 +74,15 @@ def verify_design(number: int, rank: int, base: DriveParams, params: dict,
     started = time.perf_counter()
 
     def result(failures, audit=None, checked=None):
-        return Verification(number, rank, not failures, tuple(failures), audit or {},
-                            checked or {}, round(time.perf_counter() - started, 2))
+        return Verification(
+            number,
+            rank,
+            not failures,
+            tuple(failures),
+            audit or {},
+            checked or {},
+            round(time.perf_counter() - started, 2),
+        )
 
     try:
         design = resolve(design_params(base, params))
@@ -77,35 +90,52 @@ def verify_design(number: int, rank: int, base: DriveParams, params: dict,
     except DesignError as exc:
         return result([f"refused: {exc}"])
     worm = model.worm_solid.shape
-    audit = audit_worm(design, worm, flank_points=FLANK_POINTS, step=True,
-                       stl_tolerance=tolerance)
+    audit = audit_worm(design, worm, flank_points=FLANK_POINTS, step=True, stl_tolerance=tolerance)
     cycle = check(design, worm, steps=steps, tolerance=tolerance)
-    checked = dict(passed=cycle.passed, steps=steps, tolerance_mm=tolerance,
-                   penetration_mm=cycle.penetration_mm, volume_mm3=cycle.volume_mm3,
-                   backlash_arcsec=cycle.backlash_arcsec,
-                   max_backlash_arcsec=cycle.max_backlash_arcsec)
+    checked = dict(
+        passed=cycle.passed,
+        steps=steps,
+        tolerance_mm=tolerance,
+        penetration_mm=cycle.penetration_mm,
+        volume_mm3=cycle.volume_mm3,
+        backlash_arcsec=cycle.backlash_arcsec,
+        max_backlash_arcsec=cycle.max_backlash_arcsec,
+    )
     failures = [f"audit: {f}" for f in audit.failures]
     failures += [f"check: {f.describe()}" for f in cycle.failures()]
     return result(failures, audit.figures(), checked)
 
 
-def verify_best(executor, base: DriveParams, ranked: list[TrialResult], k: int,
-                steps: int = DEFAULT_STEPS, tolerance: float = DEFAULT_TOLERANCE,
-                progress=None) -> list[Verification]:
+def verify_best(
+    executor,
+    base: DriveParams,
+    ranked: list[TrialResult],
+    k: int,
+    steps: int = DEFAULT_STEPS,
+    tolerance: float = DEFAULT_TOLERANCE,
+    progress=None,
+) -> list[Verification]:
     """Verify the first ``k`` designs of the ranked front on the executor's workers.
 
     Returns:
         One :class:`Verification` per design, in rank order.
     """
-    futures = {executor.submit(verify_design, r.number, rank, base, dict(r.params), steps,
-                               tolerance): (rank, r)
-               for rank, r in enumerate(ranked[:k], start=1)}
+    futures = {
+        executor.submit(verify_design, r.number, rank, base, dict(r.params), steps, tolerance): (
+            rank,
+            r,
+        )
+        for rank, r in enumerate(ranked[:k], start=1)
+    }
     out = []
     for future in executor.as_completed(futures):
         rank, r = futures[future]
         error = task_error(future)
-        out.append(future.result() if error is None else
-                   Verification(r.number, rank, False, (error,), {}, {}, 0.0))
+        out.append(
+            future.result()
+            if error is None
+            else Verification(r.number, rank, False, (error,), {}, {}, 0.0)
+        )
         if progress:
             progress(out[-1])
     return sorted(out, key=lambda v: v.rank)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import csv
-from typing import Iterable, Sequence
+from collections.abc import Iterable, Sequence
 
 from .atomic import atomic_path
 

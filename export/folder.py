@@ -20,6 +20,7 @@ def ensure_writable_dir(path: str | Path) -> Path:
         with tempfile.NamedTemporaryFile(dir=path, prefix=".probe-"):
             pass
     except OSError as exc:
-        raise DesignError(f"output folder {str(path)!r} is not a writable folder: "
-                          f"{exc.strerror or exc}", "out") from None
+        raise DesignError(
+            f"output folder {str(path)!r} is not a writable folder: {exc.strerror or exc}", "out"
+        ) from None
     return path

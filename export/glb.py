@@ -44,40 +44,80 @@ def write_glb(target: Path, parts: list[MeshPart], root: str) -> None:
         return len(accessors) - 1
 
     children: list[int] = []
-    nodes: list[dict[str, Any]] = [dict(name=root, matrix=_column_major(_GLTF_Y_UP),
-                                        children=children)]
+    nodes: list[dict[str, Any]] = [
+        dict(name=root, matrix=_column_major(_GLTF_Y_UP), children=children)
+    ]
     for part in parts:
         kind = part.kind
         if kind not in materials:
-            materials[kind] = dict(name=kind, pbrMetallicRoughness=dict(
-                baseColorFactor=[*part.rgb, 1.0], metallicFactor=0.3, roughnessFactor=0.5))
+            materials[kind] = dict(
+                name=kind,
+                pbrMetallicRoughness=dict(
+                    baseColorFactor=[*part.rgb, 1.0], metallicFactor=0.3, roughnessFactor=0.5
+                ),
+            )
         # glTF stores float32: keep vertices distinct there, as in the STL, so it stays closed
         vertices = float32_triangles(part.vertices, np.arange(len(part.vertices)))
-        position = add(vertices, _GLTF_VERTICES, componentType=_GLTF_FLOAT,
-                       count=len(vertices), type="VEC3", min=vertices.min(0).tolist(),
-                       max=vertices.max(0).tolist())
-        indices = add(np.asarray(part.triangles, dtype=np.uint32).ravel(), _GLTF_INDICES,
-                      componentType=_GLTF_UINT32, count=int(np.size(part.triangles)),
-                      type="SCALAR")
-        meshes.append(dict(name=part.name, primitives=[dict(
-            attributes=dict(POSITION=position), indices=indices,
-            material=list(materials).index(kind), mode=4)]))
+        position = add(
+            vertices,
+            _GLTF_VERTICES,
+            componentType=_GLTF_FLOAT,
+            count=len(vertices),
+            type="VEC3",
+            min=vertices.min(0).tolist(),
+            max=vertices.max(0).tolist(),
+        )
+        indices = add(
+            np.asarray(part.triangles, dtype=np.uint32).ravel(),
+            _GLTF_INDICES,
+            componentType=_GLTF_UINT32,
+            count=int(np.size(part.triangles)),
+            type="SCALAR",
+        )
+        meshes.append(
+            dict(
+                name=part.name,
+                primitives=[
+                    dict(
+                        attributes=dict(POSITION=position),
+                        indices=indices,
+                        material=list(materials).index(kind),
+                        mode=4,
+                    )
+                ],
+            )
+        )
         children.append(len(nodes))
-        nodes.append(dict(name=part.name, mesh=len(meshes) - 1,
-                          matrix=_column_major(part.placement)))
-    gltf = dict(asset=dict(version="2.0", generator="rollerworm"), scene=0,
-                scenes=[dict(nodes=[0])], nodes=nodes, meshes=meshes,
-                materials=list(materials.values()), accessors=accessors, bufferViews=views,
-                buffers=[dict(byteLength=offset)])
+        nodes.append(
+            dict(name=part.name, mesh=len(meshes) - 1, matrix=_column_major(part.placement))
+        )
+    gltf = dict(
+        asset=dict(version="2.0", generator="rollerworm"),
+        scene=0,
+        scenes=[dict(nodes=[0])],
+        nodes=nodes,
+        meshes=meshes,
+        materials=list(materials.values()),
+        accessors=accessors,
+        bufferViews=views,
+        buffers=[dict(byteLength=offset)],
+    )
     text = json.dumps(gltf, separators=(",", ":")).encode()
     text += b" " * (-len(text) % 4)
     binary = b"".join(chunks)
     header = np.array([0x46546C67, 2, 12 + 8 + len(text) + 8 + len(binary)], dtype="<u4")
     with atomic_path(target) as tmp:
-        tmp.write_bytes(b"".join([header.tobytes(),
-                                  np.array([len(text), 0x4E4F534A], dtype="<u4").tobytes(), text,
-                                  np.array([len(binary), 0x004E4942], dtype="<u4").tobytes(),
-                                  binary]))
+        tmp.write_bytes(
+            b"".join(
+                [
+                    header.tobytes(),
+                    np.array([len(text), 0x4E4F534A], dtype="<u4").tobytes(),
+                    text,
+                    np.array([len(binary), 0x004E4942], dtype="<u4").tobytes(),
+                    binary,
+                ]
+            )
+        )
 
 
 def _column_major(m: np.ndarray) -> list[float]:

@@ -1,4 +1,7 @@
-"""PNG files written atomically from their bytes (a figure's :func:`~rollerworm.figures.canvas.png_bytes`)."""
+"""PNG files written atomically from their bytes.
+
+A figure's bytes: :func:`rollerworm.figures.canvas.png_bytes`.
+"""
 
 from __future__ import annotations
 

@@ -20,9 +20,11 @@ DPI = 130
 """Dots per inch of the PNG files unless a figure states its own."""
 
 
-def new_figure(width: float, height: float,
-               layout: Literal["constrained", "compressed", "tight"] | None = "constrained"
-               ) -> Figure:
+def new_figure(
+    width: float,
+    height: float,
+    layout: Literal["constrained", "compressed", "tight"] | None = "constrained",
+) -> Figure:
     """A figure of ``width`` x ``height`` inches on an Agg canvas (no pyplot state)."""
     fig = Figure(figsize=(width, height), layout=layout)
     FigureCanvasAgg(fig)
@@ -30,7 +32,7 @@ def new_figure(width: float, height: float,
 
 
 def axis_label(name: str) -> str:
-    """``"LABEL (UNIT)"`` of a meshing quantity of :data:`~rollerworm.geometry.performance.QUANTITIES`."""
+    """``"LABEL (UNIT)"`` of a meshing quantity (:data:`~rollerworm.geometry.performance.UNITS`)."""
     return f"{LABELS[name]} ({UNITS[name]})"
 
 

@@ -13,8 +13,12 @@ from ..exploration.trial import COMPLETE, FAILED, INFEASIBLE, TrialResult
 from .canvas import new_figure
 
 
-def plot_pareto(results: Sequence[TrialResult], goals: Sequence[Goal],
-                front: Sequence[TrialResult], best: Sequence[TrialResult] = ()) -> Figure:
+def plot_pareto(
+    results: Sequence[TrialResult],
+    goals: Sequence[Goal],
+    front: Sequence[TrialResult],
+    best: Sequence[TrialResult] = (),
+) -> Figure:
     """The front: a scatter for two objectives, a matrix of scatters for more, the values
     against the trial number for one.
 
@@ -29,25 +33,41 @@ def plot_pareto(results: Sequence[TrialResult], goals: Sequence[Goal],
     """
     complete = [r for r in results if r.state == COMPLETE]
     counts = {s: sum(r.state == s for r in results) for s in (COMPLETE, INFEASIBLE, FAILED)}
-    title = (f"{len(results)} trials: {counts[COMPLETE]} complete, {counts[INFEASIBLE]} "
-             f"infeasible, {counts[FAILED]} failed; {len(front)} on the Pareto front")
+    title = (
+        f"{len(results)} trials: {counts[COMPLETE]} complete, {counts[INFEASIBLE]} "
+        f"infeasible, {counts[FAILED]} failed; {len(front)} on the Pareto front"
+    )
     values = np.array([r.values for r in complete], dtype=float).reshape(len(complete), -1)
     front_v = np.array([r.values for r in front], dtype=float).reshape(len(front), -1)
     best_v = np.array([r.values for r in best], dtype=float).reshape(len(best), -1)
     n = len(goals)
-    integral = [bool(len(values)) and bool(np.all(values[:, k] == np.round(values[:, k])))
-                for k in range(n)]
+    integral = [
+        bool(len(values)) and bool(np.all(values[:, k] == np.round(values[:, k]))) for k in range(n)
+    ]
 
     def panel(ax, i, j):
         ax.scatter(values[:, j], values[:, i], s=12, c="0.7", label="complete trials")
         # two objectives: the front is a curve; in a projection of more it is not
         order = np.argsort(front_v[:, j], kind="stable")
-        ax.plot(front_v[order, j], front_v[order, i], "o--" if n == 2 else "o", c="tab:blue",
-                ms=5, lw=0.8, label="Pareto front")
+        ax.plot(
+            front_v[order, j],
+            front_v[order, i],
+            "o--" if n == 2 else "o",
+            c="tab:blue",
+            ms=5,
+            lw=0.8,
+            label="Pareto front",
+        )
         for rank, (x, y) in enumerate(best_v[:, [j, i]], start=1):
             ax.plot(x, y, "*", c="tab:red", ms=13, label="best (rank)" if rank == 1 else None)
-            ax.annotate(str(rank), (x, y), xytext=(4, 4 + 8 * (rank - 1)),
-                        textcoords="offset points", color="tab:red", fontsize=9)
+            ax.annotate(
+                str(rank),
+                (x, y),
+                xytext=(4, 4 + 8 * (rank - 1)),
+                textcoords="offset points",
+                color="tab:red",
+                fontsize=9,
+            )
         for axis, k in ((ax.xaxis, j), (ax.yaxis, i)):
             if integral[k]:  # a count: integer ticks
                 axis.set_major_locator(MaxNLocator(integer=True))
@@ -56,8 +76,9 @@ def plot_pareto(results: Sequence[TrialResult], goals: Sequence[Goal],
     if n == 1:
         fig = new_figure(7, 4.5)
         ax = fig.subplots()
-        ax.scatter([r.number for r in complete], values[:, 0], s=12, c="0.6",
-                   label="complete trials")
+        ax.scatter(
+            [r.number for r in complete], values[:, 0], s=12, c="0.6", label="complete trials"
+        )
         ax.plot([r.number for r in best], best_v[:, 0], "*", c="tab:red", ms=13, label="best")
         ax.set(xlabel="trial", ylabel=goals[0].label)
         ax.legend(fontsize=8)

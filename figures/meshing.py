@@ -55,22 +55,33 @@ def plot_contact_lines(design: Design, analysis: MeshAnalysis, n_family: int = 4
             family = "_nolegend_"
     for line in analysis.lines:
         colour = pair_colour(line.pair, analysis.n_pairs)
-        label = (f"{pair_label(line.pair, analysis.n_pairs)} "
-                 f"(phi2 = {math.degrees(line.phi2):+.1f} deg), flank {line.flank}")
+        label = (
+            f"{pair_label(line.pair, analysis.n_pairs)} "
+            f"(phi2 = {math.degrees(line.phi2):+.1f} deg), flank {line.flank}"
+        )
         th = np.mod(line.theta, 2 * np.pi)
         style = dict(color=colour, lw=2, ls=FLANK_STYLE[line.flank], label=label)
         ax_dev.plot(th * design.R, line.u, **style)
         ax_21.plot(line.u * np.sin(th), line.u * np.cos(th), **style)
         psi = np.degrees(np.arctan2(line.points[:, 1], line.points[:, 0]))
         ax_worm.plot(line.points[:, 2], psi, **style)
-    ax_dev.set(xlabel="developed roller circumference theta R (mm)",
-               ylabel="u along roller axis (mm)", xlim=(0, 2 * np.pi * design.R),
-               title="roller surface, developed (theta R, u)")
-    ax_21.set(xlabel="x4 = u sin(theta) (mm)", ylabel="y4 = u cos(theta) (mm)",
-              title="roller surface, paper eq. (21)")
+    ax_dev.set(
+        xlabel="developed roller circumference theta R (mm)",
+        ylabel="u along roller axis (mm)",
+        xlim=(0, 2 * np.pi * design.R),
+        title="roller surface, developed (theta R, u)",
+    )
+    ax_21.set(
+        xlabel="x4 = u sin(theta) (mm)",
+        ylabel="y4 = u cos(theta) (mm)",
+        title="roller surface, paper eq. (21)",
+    )
     ax_21.set_aspect("equal", adjustable="datalim")
-    ax_worm.set(xlabel="z1 along worm axis (mm)", ylabel="angle about worm axis (deg)",
-                title=f"worm flank at phi1 = {math.degrees(analysis.phi1):.1f} deg")
+    ax_worm.set(
+        xlabel="z1 along worm axis (mm)",
+        ylabel="angle about worm axis (deg)",
+        title=f"worm flank at phi1 = {math.degrees(analysis.phi1):.1f} deg",
+    )
     for ax in (ax_dev, ax_21, ax_worm):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6, loc="best")
@@ -90,15 +101,20 @@ def plot_performance(analysis: MeshAnalysis) -> Figure:
     axes = fig.subplots(2, 2).ravel()
     for ax, name in zip(axes, QUANTITIES):
         for line in analysis.lines:
-            ax.plot(line.u, line.values[name], color=pair_colour(line.pair, analysis.n_pairs),
-                    ls=FLANK_STYLE[line.flank],
-                    label=f"{pair_label(line.pair, analysis.n_pairs)}, flank {line.flank}")
-        ax.set(xlabel="position along contact line: u on roller axis (mm)",
-               ylabel=axis_label(name))
+            ax.plot(
+                line.u,
+                line.values[name],
+                color=pair_colour(line.pair, analysis.n_pairs),
+                ls=FLANK_STYLE[line.flank],
+                label=f"{pair_label(line.pair, analysis.n_pairs)}, flank {line.flank}",
+            )
+        ax.set(xlabel="position along contact line: u on roller axis (mm)", ylabel=axis_label(name))
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle(f"meshing quantities at phi1 = {math.degrees(analysis.phi1):.1f} deg, "
-                 f"roller {analysis.roller_spin}, worm at 1 rad/s")
+    fig.suptitle(
+        f"meshing quantities at phi1 = {math.degrees(analysis.phi1):.1f} deg, "
+        f"roller {analysis.roller_spin}, worm at 1 rad/s"
+    )
     return fig
 
 
@@ -126,16 +142,31 @@ def plot_study(result: StudyResult, unit: str = "") -> Figure:
     changes = pair_count_changes(result)
     for ax, name in zip(axes, QUANTITIES):
         for track, position in zip(tracks, positions):
-            ax.plot(track.values, [pm.means[name] for pm in track.pairs], marker="o", ms=4,
-                    ls=FLANK_STYLE[track.flank], color=palette[position % len(palette)])
+            ax.plot(
+                track.values,
+                [pm.means[name] for pm in track.pairs],
+                marker="o",
+                ms=4,
+                ls=FLANK_STYLE[track.flank],
+                color=palette[position % len(palette)],
+            )
         for x, before, after in changes:
             ax.axvline(x, color="0.4", ls=":", lw=1)
-            ax.annotate(f"{before} \u2192 {after} rollers in mesh", (x, 1),
-                        xycoords=("data", "axes fraction"), xytext=(2, -3),
-                        textcoords="offset points", va="top", fontsize=7, rotation=90,
-                        color="0.3")
-        ax.set(xlabel=f"{result.param}" + (f" ({unit})" if unit else ""),
-               ylabel=f"mean {axis_label(name)}")
+            ax.annotate(
+                f"{before} \u2192 {after} rollers in mesh",
+                (x, 1),
+                xycoords=("data", "axes fraction"),
+                xytext=(2, -3),
+                textcoords="offset points",
+                va="top",
+                fontsize=7,
+                rotation=90,
+                color="0.3",
+            )
+        ax.set(
+            xlabel=f"{result.param}" + (f" ({unit})" if unit else ""),
+            ylabel=f"mean {axis_label(name)}",
+        )
         ax.grid(alpha=0.3)
     entries = []
     for position in sorted(set(positions)):
@@ -143,16 +174,21 @@ def plot_study(result: StudyResult, unit: str = "") -> Figure:
         phi2 = round(math.degrees(np.mean([t.phi2 for t in mine])))
         names = ", ".join(dict.fromkeys(pm.label for t in mine for pm in t.pairs))
         angle = f"{phi2:+d}" if phi2 else "0"
-        entries.append((Line2D([], [], color=palette[position % len(palette)], marker="o",
-                               ms=4), f"roller at phi2 = {angle} deg ({names})"))
+        entries.append(
+            (
+                Line2D([], [], color=palette[position % len(palette)], marker="o", ms=4),
+                f"roller at phi2 = {angle} deg ({names})",
+            )
+        )
     entries += [(Line2D([], [], color="k", ls=FLANK_STYLE[f]), f"flank {f}") for f in FLANKS]
     if changes:
         entries.append((Line2D([], [], color="0.4", ls=":"), "rollers in mesh change"))
-    fig.legend(*zip(*entries), loc="outside lower center", ncols=min(4, len(entries)),
-               fontsize=8)
+    fig.legend(*zip(*entries), loc="outside lower center", ncols=min(4, len(entries)), fontsize=8)
     bad = [p.value for p in result.points if not p.feasible]
-    title = (f"sweep of {result.param} at phi1 = {math.degrees(result.phi1):.1f} deg, "
-             f"roller {result.roller_spin}: mean over each roller's contact line")
+    title = (
+        f"sweep of {result.param} at phi1 = {math.degrees(result.phi1):.1f} deg, "
+        f"roller {result.roller_spin}: mean over each roller's contact line"
+    )
     if bad:
         title += "\ninfeasible (not plotted): " + ", ".join(f"{v:g}" for v in bad)
     fig.suptitle(title)

@@ -30,9 +30,9 @@ import numpy as np
 
 from ..cad.assembly import part_rgb
 from ..cad.tessellation import tessellate
+from ..geometry.choices import hand_of_sign
 from ..geometry.design import Design
 from .raster import CUT_SHADE, Camera, Part, render
-from ..geometry.choices import hand_of_sign
 
 DPI = 110  # dots per inch of preview.png (pipelines.build writes it at this resolution)
 PANEL_INCHES = {"whole": (5.6, 5.0), "mesh": (6.4, 5.0)}  # (width, height)
@@ -61,8 +61,10 @@ def placed_meshes(model, tolerance: float, worm_mesh=None, parallel: bool = True
         worm_mesh = tessellate(model.worm_solid.shape, tolerance, _ANGULAR, parallel)
     out = [("worm", *moved(worm_mesh, worm_placement(model.phi1)))]
     wheel_t = wheel_placement(model.design, model.phi1)
-    out += [(name, *moved((v, t), wheel_t))
-            for name, v, t in wheel_meshes(model.wheel_parts, tolerance, _ANGULAR, parallel)]
+    out += [
+        (name, *moved((v, t), wheel_t))
+        for name, v, t in wheel_meshes(model.wheel_parts, tolerance, _ANGULAR, parallel)
+    ]
     return out
 
 
@@ -74,8 +76,10 @@ def part_colour(name: str) -> tuple[float, float, float]:
 def title(design: Design) -> str:
     """The preview's title: a, Z1/Z2, R, hand and layout."""
     hand = hand_of_sign(design.hand)
-    return (f"a = {design.a:g} mm, Z1/Z2 = {design.z1}/{design.z2}, R = {design.R:g} mm, "
-            f"{hand}-hand worm, {design.layout} layout")
+    return (
+        f"a = {design.a:g} mm, Z1/Z2 = {design.z1}/{design.z2}, R = {design.R:g} mm, "
+        f"{hand}-hand worm, {design.layout} layout"
+    )
 
 
 def tolerance(design: Design) -> float:
@@ -95,8 +99,9 @@ def _framed(direction, up, points: np.ndarray, panel: str, margin: float, sectio
     lo, hi = extent.min(0), extent.max(0)
     w, h = _pixels(panel)
     height = (1 + 2 * margin) * max(hi[1] - lo[1], (hi[0] - lo[0]) * h / w)
-    return Camera(tuple(direction), tuple(up), tuple(basis[:2].T @ ((lo + hi) / 2)), height,
-                  section)
+    return Camera(
+        tuple(direction), tuple(up), tuple(basis[:2].T @ ((lo + hi) / 2)), height, section
+    )
 
 
 def cameras(design: Design, meshes) -> dict[str, Camera]:
@@ -118,10 +123,19 @@ def cameras(design: Design, meshes) -> dict[str, Camera]:
     face = float((disk @ WHEEL_AXIS).min())  # the disk face the rollers stand on
     zone = [v for name, v, _ in meshes if name in mesh_zone_parts(design, meshes)]
     up = (1.0, 0.0, 0.0)
-    return {"whole": _framed((0.6, 0.7, -0.3), up, np.concatenate([v for _, v, _ in meshes]),
-                             "whole", 0.02),
-            "mesh": _framed((-0.4, -0.85, 0.25), up, np.concatenate(zone), "mesh", 0.03,
-                            section=(tuple(WHEEL_AXIS), face + 0.02 * design.R))}
+    return {
+        "whole": _framed(
+            (0.6, 0.7, -0.3), up, np.concatenate([v for _, v, _ in meshes]), "whole", 0.02
+        ),
+        "mesh": _framed(
+            (-0.4, -0.85, 0.25),
+            up,
+            np.concatenate(zone),
+            "mesh",
+            0.03,
+            section=(tuple(WHEEL_AXIS), face + 0.02 * design.R),
+        ),
+    }
 
 
 def mesh_zone_parts(design: Design, meshes) -> list[str]:
@@ -129,8 +143,13 @@ def mesh_zone_parts(design: Design, meshes) -> list[str]:
     (with its pin) whose centre lies within a roller radius of the worm's ends and tip."""
     worm = next(v for name, v, _ in meshes if name == "worm")
     reach = np.abs(worm[:, 2]).max() + design.R
-    near = {name for name, v, _ in meshes if name.startswith("roller")
-            and abs(v[:, 2].mean()) < reach and abs(v[:, 0].mean()) < design.tip_radius + design.R}
+    near = {
+        name
+        for name, v, _ in meshes
+        if name.startswith("roller")
+        and abs(v[:, 2].mean()) < reach
+        and abs(v[:, 0].mean()) < design.tip_radius + design.R
+    }
     near |= {name.replace("roller", "pin") for name in near}
     return [name for name, _, _ in meshes if name == "worm" or name in near]
 
@@ -151,8 +170,9 @@ def render_panels(design: Design, meshes, supersample: int = 2) -> dict:
     for panel, camera in cameras(design, meshes).items():
         shown = every if panel == "whole" else mesh_zone_parts(design, meshes)
         parts = [every[name] for name in shown]
-        frames[panel] = render(parts, camera, *_pixels(panel), supersample=supersample,
-                               back_bias=2 * tolerance(design))
+        frames[panel] = render(
+            parts, camera, *_pixels(panel), supersample=supersample, back_bias=2 * tolerance(design)
+        )
     return frames
 
 
@@ -174,17 +194,22 @@ def preview_figure(model, worm_mesh=None, parallel: bool = True):
     top, bottom = 0.7, 0.3  # inches: title, legend
     width, height = w1 + w2, h + top + bottom
     fig = new_figure(width, height, layout=None)
-    for x0, w, panel, label in ((0, w1, "whole", "whole drive"),
-                                (w1, w2, "mesh", "mesh zone: wheel disk left out, pins cut at its face")):
+    for x0, w, panel, label in (
+        (0, w1, "whole", "whole drive"),
+        (w1, w2, "mesh", "mesh zone: wheel disk left out, pins cut at its face"),
+    ):
         ax = fig.add_axes((x0 / width, bottom / height, w / width, h / height))
         ax.imshow(frames[panel].image, interpolation="none")  # one image pixel per dot
         ax.set_axis_off()
         ax.set_title(label, fontsize=10)
-    fig.suptitle(title(design) + f", worm angle {math.degrees(model.phi1):g} deg",
-                 fontsize=12, y=1 - 0.08 / height, va="top")
+    fig.suptitle(
+        title(design) + f", worm angle {math.degrees(model.phi1):g} deg",
+        fontsize=12,
+        y=1 - 0.08 / height,
+        va="top",
+    )
     handles = [Patch(color=part_colour(n), label=n) for n in ("worm", "roller", "pin", "disk")]
     r, g, b = (CUT_SHADE * c for c in part_colour("pin"))
-    handles.append(Patch(color=(r, g, b),
-                         label="section (part colour, darker)"))
+    handles.append(Patch(color=(r, g, b), label="section (part colour, darker)"))
     fig.legend(handles=handles, loc="lower center", ncols=5, fontsize=9, frameon=False)
     return fig

@@ -123,8 +123,9 @@ def _scene(parts):
     return np.concatenate(verts), np.concatenate(tris), np.concatenate(owner)
 
 
-def corner_normals(vertices: np.ndarray, triangles: np.ndarray,
-                   crease_deg: float = CREASE_DEG) -> np.ndarray:
+def corner_normals(
+    vertices: np.ndarray, triangles: np.ndarray, crease_deg: float = CREASE_DEG
+) -> np.ndarray:
     """Unit normal at each triangle corner: area-weighted mean over the faces at that vertex
     whose normal is within ``crease_deg`` of the corner's own face.
 
@@ -153,8 +154,7 @@ def corner_normals(vertices: np.ndarray, triangles: np.ndarray,
     weight = (same >= np.cos(np.radians(crease_deg)))[:, None] * area_n[pair_face]
     summed = np.zeros((len(corner_vertex), 3))
     for k in range(3):
-        summed[:, k] = np.bincount(pair_corner, weights=weight[:, k],
-                                   minlength=len(corner_vertex))
+        summed[:, k] = np.bincount(pair_corner, weights=weight[:, k], minlength=len(corner_vertex))
     summed /= np.maximum(np.linalg.norm(summed, axis=1), 1e-300)[:, None]
     return summed.reshape(-1, 3, 3)
 
@@ -234,8 +234,10 @@ def _rasterise(screen, clip, width, height):
     first = np.ceil(np.minimum(lo, width + 1.0) - 0.5).astype(np.int32)
     count = np.clip(np.floor(np.maximum(hi, -1.0) - 0.5).astype(np.int32) - first + 1, 0, None)
     span = np.repeat(np.arange(len(tri), dtype=np.int32), count)
-    px = first[span] + (np.arange(len(span), dtype=np.int32)
-                        - np.repeat((np.cumsum(count) - count).astype(np.int32), count))
+    px = first[span] + (
+        np.arange(len(span), dtype=np.int32)
+        - np.repeat((np.cumsum(count) - count).astype(np.int32), count)
+    )
     depth = slope[:, 3][span] * (px + 0.5) + offset[:, 3][span]
     pix = (row * width)[span] + px
     zbuf = np.full(width * height, np.inf)  # same dtypes as pix, depth: ufunc.at's fast path
@@ -261,9 +263,16 @@ def _outline(part, depth, step):
     return edge
 
 
-def render(parts, camera: Camera, width: int, height: int, supersample: int = 2,
-           light: Light = Light(), outline_step: float | None = None,
-           back_bias: float = 0.0) -> Frame:
+def render(
+    parts,
+    camera: Camera,
+    width: int,
+    height: int,
+    supersample: int = 2,
+    light: Light = Light(),
+    outline_step: float | None = None,
+    back_bias: float = 0.0,
+) -> Frame:
     """Render coloured triangle meshes.
 
     Args:
@@ -300,8 +309,11 @@ def render(parts, camera: Camera, width: int, height: int, supersample: int = 2,
     normals = np.concatenate([p.normals for p in parts]) @ basis.T * np.array([1, 1, -1])
     key, fill = (np.asarray(v, float) / np.linalg.norm(v) for v in (light.key, light.fill))
     half = (key + (0, 0, 1)) / np.linalg.norm(key + (0, 0, 1))
-    lum = (light.ambient + light.diffuse * np.clip(normals @ key, 0, None)
-           + light.fill_diffuse * np.clip(normals @ fill, 0, None))
+    lum = (
+        light.ambient
+        + light.diffuse * np.clip(normals @ key, 0, None)
+        + light.fill_diffuse * np.clip(normals @ fill, 0, None)
+    )
     spec = light.specular * np.clip(normals @ half, 0, None) ** light.shininess
     colour = np.array([p.colour for p in parts], float)[owner]
     lum, spec = _at_pixels(_planes(corners, lum, spec)[t, 3:], hit, W).T
@@ -316,7 +328,15 @@ def render(parts, camera: Camera, width: int, height: int, supersample: int = 2,
     step = 0.015 * camera.height if outline_step is None else outline_step
     far = np.abs(cam[:, 2]).max() + 10 * step  # the background, for the depth steps
     rgb_px[_outline(part_px, np.minimum(depth_px, far).astype(np.float32), step)] *= OUTLINE_SHADE
-    image = sum((rgb_px[i::supersample, j::supersample] for i in range(supersample)
-                 for j in range(supersample)),
-                np.zeros_like(rgb_px[::supersample, ::supersample])) / supersample ** 2
+    image = (
+        sum(
+            (
+                rgb_px[i::supersample, j::supersample]
+                for i in range(supersample)
+                for j in range(supersample)
+            ),
+            np.zeros_like(rgb_px[::supersample, ::supersample]),
+        )
+        / supersample**2
+    )
     return Frame(image=image, part=part_px, depth=depth_px)

@@ -1,4 +1,4 @@
-"""Figure of ``rollerworm tca``: transmission error and backlash, contacts on the developed roller."""
+"""Figure of ``rollerworm tca``: transmission error, backlash, contacts on the developed roller."""
 
 from __future__ import annotations
 
@@ -26,13 +26,19 @@ def plot_tca(design: Design, result: TcaResult, nominal: TcaResult | None = None
     deg = np.degrees(result.phi1)
     if nominal is not None:
         nd = np.degrees(nominal.phi1)
-        ax_te.plot(nd, nominal.te_arcsec["A"], color="0.6", lw=0.8, label="nominal: TE A, B, "
-                   "backlash")
+        ax_te.plot(
+            nd, nominal.te_arcsec["A"], color="0.6", lw=0.8, label="nominal: TE A, B, backlash"
+        )
         ax_te.plot(nd, nominal.te_arcsec["B"], color="0.6", lw=0.8, ls="--")
     ax_te.plot(deg, result.te_arcsec["A"], color="tab:blue", label="TE flank A")
     ax_te.plot(deg, result.te_arcsec["B"], color="tab:orange", ls="--", label="TE flank B")
-    ax_te.plot(deg, result.backlash_arcsec, color="tab:red" if result.jammed else "tab:green",
-               lw=2, label="backlash" + (" (< 0: overlap, jams)" if result.jammed else ""))
+    ax_te.plot(
+        deg,
+        result.backlash_arcsec,
+        color="tab:red" if result.jammed else "tab:green",
+        lw=2,
+        label="backlash" + (" (< 0: overlap, jams)" if result.jammed else ""),
+    )
     ax_te.axhline(0.0, color="k", lw=0.5)
     ax_te.set_xlabel("worm angle phi1 (deg)")
     ax_te.set_ylabel("arcsec")
@@ -47,17 +53,36 @@ def plot_tca(design: Design, result: TcaResult, nominal: TcaResult | None = None
         ok = np.isfinite(th)
         arc = np.radians(th) * design.R
         if np.any(ok & ~edge):
-            ax_roll.scatter(arc[ok & ~edge], u[ok & ~edge], s=6, color=colour, marker=marker,
-                            label=f"flank {flank}")
+            ax_roll.scatter(
+                arc[ok & ~edge],
+                u[ok & ~edge],
+                s=6,
+                color=colour,
+                marker=marker,
+                label=f"flank {flank}",
+            )
         if np.any(ok & edge):
-            ax_roll.scatter(arc[ok & edge], u[ok & edge], s=14, color=colour, marker="x",
-                            lw=0.8, label=f"flank {flank}, edge contact")
+            ax_roll.scatter(
+                arc[ok & edge],
+                u[ok & edge],
+                s=14,
+                color=colour,
+                marker="x",
+                lw=0.8,
+                label=f"flank {flank}, edge contact",
+            )
     for level, name in ((design.u_min, "roller end"), (design.u_max, "wheel face")):
         ax_roll.axhline(level, color="k", lw=0.8)
         ax_roll.text(-math.pi * design.R, level, f" {name}", va="bottom", fontsize=8)
     ax_roll.axhline(design.tip_radius, color="0.5", lw=0.8, ls=":")
-    ax_roll.text(-math.pi * design.R, design.tip_radius, " worm tip radius", va="bottom",
-                 fontsize=8, color="0.4")
+    ax_roll.text(
+        -math.pi * design.R,
+        design.tip_radius,
+        " worm tip radius",
+        va="bottom",
+        fontsize=8,
+        color="0.4",
+    )
     ax_roll.set_xlim(-math.pi * design.R, math.pi * design.R)
     ax_roll.set_ylim(design.u_min - 0.5, design.u_max + 0.3 * (design.u_max - design.u_min))
     ax_roll.set_xlabel("theta R on the developed roller (mm)")

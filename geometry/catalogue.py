@@ -24,8 +24,10 @@ if TYPE_CHECKING:
 NO_ROLLER = "none"
 """Design-file value of ``roller`` for a plain pin-mounted cylinder (no catalogue part)."""
 
-LIFE_EXPONENTS: dict[RollerKind, float] = {RollerKind.CAM_FOLLOWER: 10.0 / 3.0,
-                                            RollerKind.BALL_BEARING: 3.0}
+LIFE_EXPONENTS: dict[RollerKind, float] = {
+    RollerKind.CAM_FOLLOWER: 10.0 / 3.0,
+    RollerKind.BALL_BEARING: 3.0,
+}
 """ISO 281 rating-life exponent p of ``L10 = (C/P)^p``: 10/3 roller (needle) bearings, 3 ball."""
 
 
@@ -68,16 +70,21 @@ class CatalogueRoller:
 def catalogue() -> dict[str, CatalogueRoller]:
     """Every catalogue roller, by designation (read once from ``roller_catalogue.csv``)."""
     text = resources.files(__package__).joinpath("roller_catalogue.csv").read_text("utf-8")
-    rows = csv.DictReader(io.StringIO("".join(line for line in text.splitlines(True)
-                                              if not line.startswith("#"))))
+    rows = csv.DictReader(
+        io.StringIO("".join(line for line in text.splitlines(True) if not line.startswith("#")))
+    )
     out = {}
     for row in rows:
         out[row["designation"]] = CatalogueRoller(
-            designation=row["designation"], kind=RollerKind(row["kind"]),
-            outer_diameter=float(row["outer_diameter_mm"]), width=float(row["width_mm"]),
+            designation=row["designation"],
+            kind=RollerKind(row["kind"]),
+            outer_diameter=float(row["outer_diameter_mm"]),
+            width=float(row["width_mm"]),
             pin_diameter=float(row["pin_diameter_mm"]),
             dynamic_load_rating=float(row["dynamic_load_rating_N"]),
-            static_load_rating=float(row["static_load_rating_N"]), source=row["source"])
+            static_load_rating=float(row["static_load_rating_N"]),
+            source=row["source"],
+        )
     return out
 
 
@@ -103,9 +110,11 @@ def roller_warnings(params: DriveParams) -> tuple[str, ...]:
     part = lookup(params.roller)
     if part is None or abs(params.roller_radius - part.radius) < 1e-9:
         return ()
-    return (f"roller {part.designation} sets roller_radius {part.radius:g} mm (D = "
-            f"{part.outer_diameter:g} mm); the design's roller_radius {params.roller_radius:g} mm "
-            "is not used",)
+    return (
+        f"roller {part.designation} sets roller_radius {part.radius:g} mm (D = "
+        f"{part.outer_diameter:g} mm); the design's roller_radius {params.roller_radius:g} mm "
+        "is not used",
+    )
 
 
 def describe(designation: str) -> str | None:
@@ -114,6 +123,8 @@ def describe(designation: str) -> str | None:
     if part is None:
         return None
     kind = part.kind.replace("_", " ")
-    return (f"{part.designation} ({kind}) sets R = {part.radius:g} mm (D {part.outer_diameter:g}), "
-            f"roller working length {part.width:g} mm (outer ring width), pin diameter "
-            f"{part.pin_diameter:g} mm; dynamic load rating C = {part.dynamic_load_rating:g} N")
+    return (
+        f"{part.designation} ({kind}) sets R = {part.radius:g} mm (D {part.outer_diameter:g}), "
+        f"roller working length {part.width:g} mm (outer ring width), pin diameter "
+        f"{part.pin_diameter:g} mm; dynamic load rating C = {part.dynamic_load_rating:g} N"
+    )

@@ -94,10 +94,12 @@ class Design:
         else:
             r = self.params.flank_relief
             offsets = [{Flank.A: c, Flank.B: r + c}, {Flank.A: r + c, Flank.B: c}]
-        ranges = [self.flank_z_range(Flank.A)] + ([self.flank_z_range(Flank.B)]
-                                                  if self.layout == Layout.SPLIT else [])
-        return [(z, {f: v for f, v in off.items() if v})
-                for z, off in zip(ranges, offsets, strict=True)]
+        ranges = [self.flank_z_range(Flank.A)] + (
+            [self.flank_z_range(Flank.B)] if self.layout == Layout.SPLIT else []
+        )
+        return [
+            (z, {f: v for f, v in off.items() if v}) for z, off in zip(ranges, offsets, strict=True)
+        ]
 
     def with_length(self, worm_length: float) -> Design:
         """Copy with another worm length (used by the length rule)."""

@@ -90,8 +90,7 @@ class Envelope:
         zn = x0 * s2 + y0 * c2
         return np.stack([xn * c1 - z0 * s1, xn * s1 + z0 * c1, self.hand * zn], axis=-1)
 
-    def relative_velocity(self, p0: ArrayLike, phi1: Floats,
-                          phi2: Floats) -> FloatArray:
+    def relative_velocity(self, p0: ArrayLike, phi1: Floats, phi2: Floats) -> FloatArray:
         """Velocity of roller points relative to the worm, in ``S1``, worm at 1 rad/s (mm/s).
 
         This is ``d r1/d phi1`` with the roller point fixed and ``d phi2/d phi1 = i21``.
@@ -107,22 +106,25 @@ class Envelope:
         vy = xn * c1 - z0 * s1 + dxn * s1
         return np.stack([vx, vy, self.hand * dzn], axis=-1)
 
-    def wheel_angle(self, phi1: Floats, roller: Floats = 0,
-                    roller_count: int = 1) -> FloatArray:
+    def wheel_angle(self, phi1: Floats, roller: Floats = 0, roller_count: int = 1) -> FloatArray:
         """Wheel angle of roller(s) ``roller`` at worm angle ``phi1``, right-hand model, rad.
 
         Roller ``j`` sits ``2 pi j / Z2`` ahead of roller 0 (``roller_count`` = Z2); the
         result broadcasts ``phi1`` against ``roller`` and is wrapped to (-pi, pi].
         """
-        phi2 = (self.i21 * np.asarray(phi1, dtype=float)
-                + 2 * np.pi * np.asarray(roller) / roller_count)
+        phi2 = (
+            self.i21 * np.asarray(phi1, dtype=float) + 2 * np.pi * np.asarray(roller) / roller_count
+        )
         return np.pi - np.mod(np.pi - phi2, 2 * np.pi)
 
     # -- meshing ------------------------------------------------------------------------------
     def meshing_function(self, u: Floats, theta: Floats, phi2: Floats) -> FloatArray:
         """Meshing function Phi of eq. (16) (mm/s at 1 rad/s)."""
-        return (-u * np.cos(theta) * np.cos(phi2) + u * np.sin(theta) * np.sin(phi2)
-                - self.a * self.i21 * np.sin(theta))
+        return (
+            -u * np.cos(theta) * np.cos(phi2)
+            + u * np.sin(theta) * np.sin(phi2)
+            - self.a * self.i21 * np.sin(theta)
+        )
 
     def theta(self, u: Floats, phi2: Floats, flank: str = Flank.A) -> FloatArray:
         """Contact angle on the roller, closed form of eq. (19), rad."""
@@ -141,9 +143,12 @@ class Envelope:
         theta = np.asarray(theta, dtype=float)
         return np.stack([np.cos(theta), np.sin(theta), np.zeros_like(theta)], axis=-1)
 
-    def contact_point(self, u: Floats, phi1: Floats, phi2: Floats,
-                      flank: str = Flank.A) -> FloatArray:
-        """Contact point in ``S1`` of the roller at wheel angle ``phi2``, worm angle ``phi1`` (rad).
+    def contact_point(
+        self, u: Floats, phi1: Floats, phi2: Floats, flank: str = Flank.A
+    ) -> FloatArray:
+        """Contact point in ``S1`` of the roller at wheel angle ``phi2``, worm angle ``phi1``.
+
+        Angles in rad, the point in mm.
         """
         return self.to_worm(self.roller_point(self.theta(u, phi2, flank), u), phi1, phi2)
 
@@ -174,16 +179,17 @@ class Envelope:
         d = x * x + y * y
         return -k * c2 / d, (-u * u + k * u * s2) / d
 
-    def flank_derivatives(self, u: Floats, phi1: Floats,
-                          flank: str = Flank.A) -> tuple[FloatArray, FloatArray]:
+    def flank_derivatives(
+        self, u: Floats, phi1: Floats, flank: str = Flank.A
+    ) -> tuple[FloatArray, FloatArray]:
         """Tangent vectors ``(r_u, r_phi1)`` of the flank surface, analytic, shape (..., 3)."""
         u, phi1 = np.broadcast_arrays(np.asarray(u, float), np.asarray(phi1, float))
         phi2 = self.i21 * phi1
         th = self.theta(u, phi2, flank)
         th_u, th_p2 = self.theta_derivatives(u, phi2)
         r_th = self.vector_to_worm(
-            np.stack([-self.R * np.sin(th), self.R * np.cos(th), np.zeros_like(th)], -1),
-            phi1, phi2)
+            np.stack([-self.R * np.sin(th), self.R * np.cos(th), np.zeros_like(th)], -1), phi1, phi2
+        )
         e_u = self.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], th.shape + (3,)), phi1, phi2)
         v = self.relative_velocity(self.roller_point(th, u), phi1, phi2)
         r_u = e_u + r_th * th_u[..., None]
@@ -195,8 +201,6 @@ class Envelope:
         r_u, r_p = self.flank_derivatives(u, phi1, flank)
         return np.linalg.norm(np.cross(r_u, r_p), axis=-1)
 
-    def second_kind_function(self, u: Floats, phi2: Floats,
-                             flank: str = Flank.A) -> FloatArray:
-        """``Phi_t / i21 = u sin(theta + phi2)`` on the contact line; zero on the second-kind limit.
-        """
+    def second_kind_function(self, u: Floats, phi2: Floats, flank: str = Flank.A) -> FloatArray:
+        """``Phi_t / i21 = u sin(theta + phi2)`` on the contact line; 0 on the second-kind limit."""
         return u * np.sin(self.theta(u, phi2, flank) + phi2)

@@ -58,8 +58,9 @@ class ArgumentError(RollerwormError, ValueError):
         value_text: How the value is shown (``None``: its ``repr``); see :attr:`shown_value`.
     """
 
-    def __init__(self, argument: str, value: Any, reason: str, unit: str = "",
-                 value_text: str | None = None):
+    def __init__(
+        self, argument: str, value: Any, reason: str, unit: str = "", value_text: str | None = None
+    ):
         self.argument = argument
         self.value = value
         self.reason = reason

@@ -19,8 +19,9 @@ def _in_chamfer(design: Design, points: FloatArray, flank: str) -> BoolArray:
     return rho > design.tip_radius - (design.params.worm_chamfer - to_end)
 
 
-def random_flank_points(design: Design, n: int,
-                        seed: int = 0) -> tuple[FloatArray, NDArray[np.str_]]:
+def random_flank_points(
+    design: Design, n: int, seed: int = 0
+) -> tuple[FloatArray, NDArray[np.str_]]:
     """Random analytic flank points in the working zone of each working flank, as built.
 
     The flank is eq. (22) moved into the worm by :meth:`Design.flank_offset` (the print

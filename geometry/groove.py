@@ -36,13 +36,13 @@ from .groove_bottom import bottom_profiles, piece_rows
 from .limits import END_MARGIN, FOLD_MARGIN, limit_line
 from .meshing import reach_angle
 
-TOP_ABOVE_TIP = 0.05    # x R: groove top above the tip radius
+TOP_ABOVE_TIP = 0.05  # x R: groove top above the tip radius
 ANGLE_MARGIN = math.radians(0.5)  # groove continued beyond the last touching wheel angle
-BAND_ANGLE = math.pi    # largest phi1 span of one face: half a worm turn
-N_U, N_PHI = 15, 25     # grid rows along u, grid columns per band (fit < 1 um, see tests)
-N_S = 5                 # grid rows across the ruled top face
-N_B = 33                # grid rows across the bottom profile (flank A to flank B)
-ROUND = 0.2             # x R: arc length over which the profile's kinks are rounded
+BAND_ANGLE = math.pi  # largest phi1 span of one face: half a worm turn
+N_U, N_PHI = 15, 25  # grid rows along u, grid columns per band (fit < 1 um, see tests)
+N_S = 5  # grid rows across the ruled top face
+N_B = 33  # grid rows across the bottom profile (flank A to flank B)
+ROUND = 0.2  # x R: arc length over which the profile's kinks are rounded
 NECK_BELOW_BOTTOM = 0.1  # x R: the split worm's neck radius below the groove bottom
 
 
@@ -113,14 +113,18 @@ def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
         floor = _smooth_max(floor, lim + FOLD_MARGIN * R, 0.01 * R)
     top = design.tip_radius + TOP_ABOVE_TIP * R
     if np.any(floor >= top - 0.1 * R):
-        raise DesignError("roller_u_min leaves no groove depth: the flank is undercut up to "
-                          f"u = {floor.max():.2f} mm near the worm ends", "roller_u_min")
+        raise DesignError(
+            "roller_u_min leaves no groove depth: the flank is undercut up to "
+            f"u = {floor.max():.2f} mm near the worm ends",
+            "roller_u_min",
+        )
     t = np.linspace(0.0, 1.0, N_U)[:, None]
     return floor[None] + t * (top - floor)[None]
 
 
-def sample_groove(design: Design, offsets: Mapping[str, float],
-                  z_range: tuple[float, float]) -> Groove:
+def sample_groove(
+    design: Design, offsets: Mapping[str, float], z_range: tuple[float, float]
+) -> Groove:
     """Sample the groove of start 0 over the wheel angles that touch ``z_range``.
 
     Args:
@@ -141,21 +145,22 @@ def sample_groove(design: Design, offsets: Mapping[str, float],
     # so the columns that neighbouring bands share come out identical
     phi_all = np.concatenate([cols[0]] + [c[1:] for c in cols[1:]])
     rows = u_rows(design, env.i21 * phi_all)  # column by column: once for every band
-    bottom_all, aligned = bottom_profiles(env, rows[0], env.i21 * phi_all, N_B, offsets,
-                                          ROUND * design.R, with_alignment=True)
+    bottom_all, aligned = bottom_profiles(
+        env, rows[0], env.i21 * phi_all, N_B, offsets, ROUND * design.R, with_alignment=True
+    )
     bottom_all = env.to_worm(bottom_all, phi_all[None, :], env.i21 * phi_all[None, :])
     phis: list[FloatArray] = []
     bands: list[dict[str, Any]] = []
     for k, phi1 in enumerate(cols):
         j0 = k * (N_PHI - 1)
-        u = rows[:, j0:j0 + N_PHI]
+        u = rows[:, j0 : j0 + N_PHI]
         grids: dict[str, Any] = {}
         for flank in FLANKS:
             pts = env.flank_points(u, phi1[None, :], flank)
             if offsets.get(flank, 0.0):
                 pts = pts + offsets[flank] * env.flank_normals(u, phi1[None, :], flank)
             grids[flank] = pts
-        bottom = bottom_all[:, j0:j0 + N_PHI].copy()
+        bottom = bottom_all[:, j0 : j0 + N_PHI].copy()
         bottom[0], bottom[-1] = grids["A"][0], grids["B"][0]  # the shared edges, exactly
         grids["bottom"] = bottom
         grids["bottom_rows"] = piece_rows(N_B) if aligned else [0, N_B - 1]
@@ -172,8 +177,6 @@ def cap_grid(a_col: np.ndarray, b_col: np.ndarray, bottom_col: np.ndarray) -> np
     return ruled + (1 - t) * (bottom_col[:, None] - ruled[:, :1])
 
 
-
-
 @functools.lru_cache(maxsize=16)
 def groove_bottom_min_radius(design: Design) -> float:
     """Smallest radius of the sampled groove bottom inside the worm length, mm.
@@ -182,8 +185,10 @@ def groove_bottom_min_radius(design: Design) -> float:
     as the B-rep worm's grooves are sampled (:func:`sample_groove`). Cached per design.
     """
     half = design.worm_length / 2
-    return min(sample_groove(design, offsets, z_range).bottom_min_radius((-half, half))
-               for z_range, offsets in design.sections())
+    return min(
+        sample_groove(design, offsets, z_range).bottom_min_radius((-half, half))
+        for z_range, offsets in design.sections()
+    )
 
 
 def split_neck_radius(design: Design, bottom_min_radius: float | None = None) -> float:

@@ -36,16 +36,18 @@ def _wrap(t: Floats) -> FloatArray:
     return np.mod(t, 2 * np.pi)
 
 
-def _rim_signs(env: Envelope, u_end: float, phi2: float,
-               t: FloatArray) -> tuple[FloatArray, FloatArray]:
+def _rim_signs(
+    env: Envelope, u_end: float, phi2: float, t: FloatArray
+) -> tuple[FloatArray, FloatArray]:
     """(v . n_side, v . n_end) on rim angles ``t`` (right-hand model)."""
     side = -env.meshing_function(u_end, t, phi2)
     end = -(env.a * (1 - np.cos(phi2)) - env.R * np.cos(t + phi2))
     return side, end
 
 
-def profile_polyline(env: Envelope, u_end: float, phi2: float,
-                     round_length: float = 0.0) -> np.ndarray:
+def profile_polyline(
+    env: Envelope, u_end: float, phi2: float, round_length: float = 0.0
+) -> np.ndarray:
     """Dense bottom profile at wheel angle ``phi2``: points (k, 2) ``(x0, y0)`` in the end plane.
 
     Starts at ``P_A`` and ends at ``P_B``; rim parts are sampled every 0.25 deg, the chord
@@ -85,8 +87,9 @@ def profile_polyline(env: Envelope, u_end: float, phi2: float,
             pieces.append(arc(angles[at], ends[at]))
             came_from, at = ("arc", fwd), (at + 1) % n
         elif on[back] and came_from != ("arc", back):
-            pieces.append(arc(angles[at], angles[back]
-                              - (2 * np.pi if angles[back] > angles[at] else 0.0)))
+            pieces.append(
+                arc(angles[at], angles[back] - (2 * np.pi if angles[back] > angles[at] else 0.0))
+            )
             came_from, at = ("arc", back), back
         else:
             raise ValueError(f"no boundary arc at phi2 = {np.degrees(phi2):.3f} deg")
@@ -107,8 +110,9 @@ def profile_polyline(env: Envelope, u_end: float, phi2: float,
     return pts
 
 
-def _round_kinks(pts: FloatArray, length: float,
-                 min_angle: float = np.radians(0.5)) -> tuple[FloatArray, FloatArray]:
+def _round_kinks(
+    pts: FloatArray, length: float, min_angle: float = np.radians(0.5)
+) -> tuple[FloatArray, FloatArray]:
     """Replace each corner of a polyline by a quadratic Bezier curve (G1), inside the corner.
 
     Returns ``(polyline, marks)``: the rounded polyline and the arc lengths along it of the
@@ -150,7 +154,7 @@ def _round_kinks(pts: FloatArray, length: float,
         res.append(interp(np.array([a]))[0])
         p0, p2 = interp(np.array([a]))[0], interp(np.array([b]))[0]
         w = np.linspace(0, 1, 33)[1:-1, None]
-        res += list((1 - w) ** 2 * p0 + 2 * w * (1 - w) * corner + w ** 2 * p2)
+        res += list((1 - w) ** 2 * p0 + 2 * w * (1 - w) * corner + w**2 * p2)
         at.append(len(res))
         res.append(p2)
         cursor = b
@@ -180,8 +184,10 @@ def resample(poly: FloatArray, n: int, marks: FloatArray | None = None) -> Float
     else:
         knots = np.concatenate([[0.0], marks, [s[-1]]])
         counts = np.diff(piece_rows(n))
-        t = np.concatenate([np.linspace(knots[k], knots[k + 1], c, endpoint=False)
-                            for k, c in enumerate(counts)] + [[s[-1]]])
+        t = np.concatenate(
+            [np.linspace(knots[k], knots[k + 1], c, endpoint=False) for k, c in enumerate(counts)]
+            + [[s[-1]]]
+        )
     return np.stack([np.interp(t, s, poly[:, j]) for j in range(poly.shape[1])], -1)
 
 
@@ -195,20 +201,39 @@ def piece_rows(n: int) -> list[int]:
 
 
 @overload
-def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
-                    offsets: Mapping[str, float] | None = ..., round_length: float = ...,
-                    with_alignment: Literal[False] = ...) -> FloatArray: ...
+def bottom_profiles(
+    env: Envelope,
+    u_end: Floats,
+    phi2: Floats,
+    n: int,
+    offsets: Mapping[str, float] | None = ...,
+    round_length: float = ...,
+    with_alignment: Literal[False] = ...,
+) -> FloatArray: ...
 
 
 @overload
-def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
-                    offsets: Mapping[str, float] | None = ..., round_length: float = ..., *,
-                    with_alignment: Literal[True]) -> tuple[FloatArray, bool]: ...
+def bottom_profiles(
+    env: Envelope,
+    u_end: Floats,
+    phi2: Floats,
+    n: int,
+    offsets: Mapping[str, float] | None = ...,
+    round_length: float = ...,
+    *,
+    with_alignment: Literal[True],
+) -> tuple[FloatArray, bool]: ...
 
 
-def bottom_profiles(env: Envelope, u_end: Floats, phi2: Floats, n: int,
-                    offsets: Mapping[str, float] | None = None, round_length: float = 0.0,
-                    with_alignment: bool = False) -> FloatArray | tuple[FloatArray, bool]:
+def bottom_profiles(
+    env: Envelope,
+    u_end: Floats,
+    phi2: Floats,
+    n: int,
+    offsets: Mapping[str, float] | None = None,
+    round_length: float = 0.0,
+    with_alignment: bool = False,
+) -> FloatArray | tuple[FloatArray, bool]:
     """Bottom profiles in the roller frame, one per wheel angle.
 
     Args:

@@ -65,8 +65,11 @@ def signed_regularity(design: Design, u: Floats, phi1: Floats, flank: str) -> Fl
     s = np.einsum("...i,...i", np.cross(r_u, r_p), n)
     s = s / (np.linalg.norm(r_u, axis=-1) * np.linalg.norm(r_p, axis=-1))
     # Orientation reference: a point high on the roller in the middle of the mesh is regular.
-    ref = np.einsum("...i,...i", np.cross(*env.flank_derivatives(design.u_max, 0.0, flank)),
-                    env.flank_normals(design.u_max, 0.0, flank))
+    ref = np.einsum(
+        "...i,...i",
+        np.cross(*env.flank_derivatives(design.u_max, 0.0, flank)),
+        env.flank_normals(design.u_max, 0.0, flank),
+    )
     return s * np.sign(ref)
 
 
@@ -115,19 +118,27 @@ def second_kind_in_zone(design: Design) -> bool:
     return bool(np.any((u >= design.u_min) & (u <= design.u_max)))
 
 
-def _undercut_points(design: Design,
-                     zone: WorkingZone) -> list[tuple[float, float, float, str, float]]:
-    """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s).
-    """
+def _undercut_points(
+    design: Design, zone: WorkingZone
+) -> list[tuple[float, float, float, str, float]]:
+    """Zone points (ignoring the worm length) where the flank is folded: (z, phi2, u, flank, s)."""
     bad: list[tuple[float, float, float, str, float]] = []
     for flank in FLANKS:
-        reach = (np.hypot(zone.points[flank][..., 0], zone.points[flank][..., 1])
-                 <= design.tip_radius)
+        reach = (
+            np.hypot(zone.points[flank][..., 0], zone.points[flank][..., 1]) <= design.tip_radius
+        )
         s = signed_regularity(design, zone.u[None, :], zone.phi2[:, None] / design.i21, flank)
         idx = np.argwhere(reach & (s <= 0))
         for i, j in idx:
-            bad.append((float(zone.points[flank][i, j, 2]), float(zone.phi2[i]),
-                        float(zone.u[j]), flank, float(s[i, j])))
+            bad.append(
+                (
+                    float(zone.points[flank][i, j, 2]),
+                    float(zone.phi2[i]),
+                    float(zone.u[j]),
+                    flank,
+                    float(s[i, j]),
+                )
+            )
     return bad
 
 
@@ -149,8 +160,9 @@ def undercut_margin(design: Design, zone: WorkingZone | None = None) -> float:
     return margin
 
 
-def tip_curves(design: Design, n_phi2: int = 1441,
-               n_u: int = 801) -> dict[str, tuple[FloatArray, FloatArray]]:
+def tip_curves(
+    design: Design, n_phi2: int = 1441, n_u: int = 801
+) -> dict[str, tuple[FloatArray, FloatArray]]:
     """Intersection of each flank with the tip cylinder, for the generating roller's sweep.
 
     Returns:
@@ -244,19 +256,29 @@ def violations(design: Design) -> tuple[list[Violation], WorkingZone]:
     zone = working_zone(design, n_phi2=481, n_u=81)
     found = []
     for z, phi2, u, flank, _ in _undercut_points(design, zone):
-        found.append(Violation(abs(z), f"flank {flank} is undercut at z1 = {z:.2f} mm "
-                                       f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies "
-                                       f"below the first-kind limit line)",
-                               ViolationKind.UNDERCUT))
+        found.append(
+            Violation(
+                abs(z),
+                f"flank {flank} is undercut at z1 = {z:.2f} mm "
+                f"(phi2 = {math.degrees(phi2):.1f} deg, u = {u:.2f} mm lies "
+                f"below the first-kind limit line)",
+                ViolationKind.UNDERCUT,
+            )
+        )
     found += _roller_end_undercut(design)
     found += _thread_cut_through(design, zone)
     z_mid, land = tip_land_profile(design)
     thin = land < design.min_thread_land
     for z, w in zip(z_mid[thin], land[thin], strict=True):
-        found.append(Violation(abs(float(z)), f"the thread at the tip is {w:.3f} mm wide at "
-                                              f"z1 = {z:.2f} mm, below min_thread_land "
-                                              f"{design.min_thread_land:.3f} mm (pointed thread)",
-                               ViolationKind.LAND))
+        found.append(
+            Violation(
+                abs(float(z)),
+                f"the thread at the tip is {w:.3f} mm wide at "
+                f"z1 = {z:.2f} mm, below min_thread_land "
+                f"{design.min_thread_land:.3f} mm (pointed thread)",
+                ViolationKind.LAND,
+            )
+        )
     found.sort()
     return found, zone
 
@@ -289,16 +311,23 @@ def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list[Violation]:
             inside = np.hypot(pts[..., 0], pts[..., 1]) < design.tip_radius
             if inside.any():
                 z = float(np.abs(pts[..., 2][inside]).min())
-                found.append(Violation(z, f"flank {flank} is undercut up to u = {top:.2f} mm at "
-                                          f"phi2 = {math.degrees(p2):.1f} deg, above the roller "
-                                          f"end u_min = {design.u_min:.2f} mm, where the roller "
-                                          f"end is inside the blank at z1 = {z:.2f} mm (it would "
-                                          f"hit the worm)", ViolationKind.UNDERCUT))
+                found.append(
+                    Violation(
+                        z,
+                        f"flank {flank} is undercut up to u = {top:.2f} mm at "
+                        f"phi2 = {math.degrees(p2):.1f} deg, above the roller "
+                        f"end u_min = {design.u_min:.2f} mm, where the roller "
+                        f"end is inside the blank at z1 = {z:.2f} mm (it would "
+                        f"hit the worm)",
+                        ViolationKind.UNDERCUT,
+                    )
+                )
     return found
 
 
-def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721,
-                        step: int = 4) -> list[Violation]:
+def _thread_cut_through(
+    design: Design, zone: WorkingZone, n_phi2: int = 721, step: int = 4
+) -> list[Violation]:
     """Flank points inside the blank that the roller of another pass reaches.
 
     Every roller position the wheel passes through (``|phi2| <= reach``, each worm start) is
@@ -314,8 +343,7 @@ def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721,
     reach = reach_angle(design)
     phi2 = np.linspace(-reach, reach, n_phi2)
     origin = env.to_worm(np.zeros((n_phi2, 3)), phi2 / env.i21, phi2)
-    axis = env.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], (n_phi2, 3)), phi2 / env.i21,
-                              phi2)
+    axis = env.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], (n_phi2, 3)), phi2 / env.i21, phi2)
     u_lo = design.u_min - END_MARGIN * R
     relief = design.params.flank_relief if design.layout == Layout.SPLIT else 0.0
     own = np.pi / design.z2
@@ -337,12 +365,18 @@ def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721,
         inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
         for i, j in np.argwhere(inside & (gap < relief)):
             z = float(pts[i, j, 2])
-            found.append(Violation(abs(z), f"the roller of the neighbouring pass cuts flank "
-                                           f"{flank} at z1 = {z:.2f} mm (phi2 = "
-                                           f"{math.degrees(own_phi2[i]):.1f} deg, u = "
-                                           f"{zone.u[::step][j]:.2f} mm) by "
-                                           f"{relief - gap[i, j]:.3f} mm: the thread is cut "
-                                           "through below the tip", ViolationKind.LAND))
+            found.append(
+                Violation(
+                    abs(z),
+                    f"the roller of the neighbouring pass cuts flank "
+                    f"{flank} at z1 = {z:.2f} mm (phi2 = "
+                    f"{math.degrees(own_phi2[i]):.1f} deg, u = "
+                    f"{zone.u[::step][j]:.2f} mm) by "
+                    f"{relief - gap[i, j]:.3f} mm: the thread is cut "
+                    "through below the tip",
+                    ViolationKind.LAND,
+                )
+            )
     return found
 
 
@@ -356,8 +390,9 @@ def _culprit(design: Design, kind: str) -> str:
     return "throat_coefficient"
 
 
-def longest_valid_length(design: Design,
-                         found: tuple[list[Violation], WorkingZone] | None = None) -> float:
+def longest_valid_length(
+    design: Design, found: tuple[list[Violation], WorkingZone] | None = None
+) -> float:
     """Worm length rule: longest symmetric worm with a regular zone and a thread land, mm.
 
     Args:
@@ -368,21 +403,30 @@ def longest_valid_length(design: Design,
         DesignError: Even a worm one axial pitch long would be undercut or pointed.
     """
     listed, zone = found or violations(design)
-    z_reach = max(float(np.abs(zone.points[f][..., 2][
-        np.hypot(zone.points[f][..., 0], zone.points[f][..., 1]) <= design.tip_radius]).max())
-        for f in FLANKS)
+    z_reach = max(
+        float(
+            np.abs(
+                zone.points[f][..., 2][
+                    np.hypot(zone.points[f][..., 0], zone.points[f][..., 1]) <= design.tip_radius
+                ]
+            ).max()
+        )
+        for f in FLANKS
+    )
     half = z_reach
     if listed:
         half = min(half, listed[0].distance - _LENGTH_MARGIN)
     if 2 * half < design.axial_pitch:
         name = _culprit(design, listed[0].kind)
-        raise DesignError(f"{name} {describe_value(design, name)} gives no usable worm: "
-                          f"{listed[0].reason}", name)
+        raise DesignError(
+            f"{name} {describe_value(design, name)} gives no usable worm: {listed[0].reason}", name
+        )
     return 2 * half
 
 
-def check_working_zone(design: Design,
-                       found: tuple[list[Violation], WorkingZone] | None = None) -> None:
+def check_working_zone(
+    design: Design, found: tuple[list[Violation], WorkingZone] | None = None
+) -> None:
     """Refuse a worm whose length reaches an undercut or pointed-thread zone.
 
     Args:
@@ -398,8 +442,10 @@ def check_working_zone(design: Design,
         first = inside[0]
         if "worm_length" in design.params.explicit_keys:
             longest = 2 * (first.distance - _LENGTH_MARGIN)
-            raise DesignError(f"worm_length {design.worm_length:g} mm is too long: "
-                              f"{first.reason}; the longest valid worm is {longest:.1f} mm",
-                              "worm_length")
+            raise DesignError(
+                f"worm_length {design.worm_length:g} mm is too long: "
+                f"{first.reason}; the longest valid worm is {longest:.1f} mm",
+                "worm_length",
+            )
         name = _culprit(design, first.kind)
         raise DesignError(f"{name} {describe_value(design, name)}: {first.reason}", name)

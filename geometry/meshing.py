@@ -27,8 +27,9 @@ def reach_angle(design: Design) -> float:
     return math.acos(max(-1.0, c))
 
 
-def active_mask(design: Design, points: FloatArray, flank: str,
-                u: Floats | None = None) -> BoolArray:
+def active_mask(
+    design: Design, points: FloatArray, flank: str, u: Floats | None = None
+) -> BoolArray:
     """Boolean mask of contact points (..., 3) in the working zone of ``flank``.
 
     Args:
@@ -138,9 +139,12 @@ def contact_lines(design: Design, phi1: Floats, n_u: int = 200) -> dict[str, Any
     return out
 
 
-def _line(env: Envelope, u: FloatArray, phi1: Floats, phi2: Floats,
-          flank: str) -> tuple[FloatArray, FloatArray]:
-    """Contact angles and worm-frame points of contact lines: ``u`` (n,) against ``phi2`` (..., 1).
+def _line(
+    env: Envelope, u: FloatArray, phi1: Floats, phi2: Floats, flank: str
+) -> tuple[FloatArray, FloatArray]:
+    """Contact angles and worm-frame points of contact lines.
+
+    ``u`` (n,) against ``phi2`` (..., 1).
     """
     th = env.theta(u, phi2, flank)
     return th, env.to_worm(env.roller_point(th, np.broadcast_to(u, th.shape)), phi1, phi2)
@@ -178,6 +182,7 @@ def rollers_in_mesh_over_pitch(design: Design, samples: int = 360) -> MeshCount:
     count = flags.any(-1).sum(-1)
     by_flank: dict[str, dict[str, int]] = {
         f: {"min": int(flags[..., i].sum(-1).min()), "max": int(flags[..., i].sum(-1).max())}
-        for i, f in enumerate(FLANKS)}
+        for i, f in enumerate(FLANKS)
+    }
     phi1.flags.writeable = count.flags.writeable = False  # shared by the cache
     return MeshCount(phi1, count, by_flank)

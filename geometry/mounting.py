@@ -51,29 +51,52 @@ from .wheel import WheelLayout
 
 # DIN 6885-1 parallel keys, high form: (d over, d up to, b, h, t1 shaft, t2 hub), mm
 DIN6885_ROWS = (
-    (6, 8, 2, 2, 1.2, 1.0), (8, 10, 3, 3, 1.8, 1.4), (10, 12, 4, 4, 2.5, 1.8),
-    (12, 17, 5, 5, 3.0, 2.3), (17, 22, 6, 6, 3.5, 2.8), (22, 30, 8, 7, 4.0, 3.3),
-    (30, 38, 10, 8, 5.0, 3.3), (38, 44, 12, 8, 5.0, 3.3), (44, 50, 14, 9, 5.5, 3.8),
-    (50, 58, 16, 10, 6.0, 4.3), (58, 65, 18, 11, 7.0, 4.4), (65, 75, 20, 12, 7.5, 4.9),
-    (75, 85, 22, 14, 9.0, 5.4), (85, 95, 25, 14, 9.0, 5.4), (95, 110, 28, 16, 10.0, 6.4),
-    (110, 130, 32, 18, 11.0, 7.4), (130, 150, 36, 20, 12.0, 8.4),
-    (150, 170, 40, 22, 13.0, 9.4), (170, 200, 45, 25, 15.0, 10.4),
+    (6, 8, 2, 2, 1.2, 1.0),
+    (8, 10, 3, 3, 1.8, 1.4),
+    (10, 12, 4, 4, 2.5, 1.8),
+    (12, 17, 5, 5, 3.0, 2.3),
+    (17, 22, 6, 6, 3.5, 2.8),
+    (22, 30, 8, 7, 4.0, 3.3),
+    (30, 38, 10, 8, 5.0, 3.3),
+    (38, 44, 12, 8, 5.0, 3.3),
+    (44, 50, 14, 9, 5.5, 3.8),
+    (50, 58, 16, 10, 6.0, 4.3),
+    (58, 65, 18, 11, 7.0, 4.4),
+    (65, 75, 20, 12, 7.5, 4.9),
+    (75, 85, 22, 14, 9.0, 5.4),
+    (85, 95, 25, 14, 9.0, 5.4),
+    (95, 110, 28, 16, 10.0, 6.4),
+    (110, 130, 32, 18, 11.0, 7.4),
+    (130, 150, 36, 20, 12.0, 8.4),
+    (150, 170, 40, 22, 13.0, 9.4),
+    (170, 200, 45, 25, 15.0, 10.4),
     (200, 230, 50, 28, 17.0, 11.4),
 )
 
 # ISO 261 coarse threads, first-choice sizes of ISO 4026-4029 set screws:
 # (D, pitch P, tap drill of ISO 2306 / DIN 336), mm
-ISO261_COARSE = ((1.6, 0.35, 1.25), (2.0, 0.4, 1.6), (2.5, 0.45, 2.05), (3.0, 0.5, 2.5),
-                 (4.0, 0.7, 3.3), (5.0, 0.8, 4.2), (6.0, 1.0, 5.0), (8.0, 1.25, 6.8),
-                 (10.0, 1.5, 8.5), (12.0, 1.75, 10.2), (16.0, 2.0, 14.0), (20.0, 2.5, 17.5),
-                 (24.0, 3.0, 21.0))
+ISO261_COARSE = (
+    (1.6, 0.35, 1.25),
+    (2.0, 0.4, 1.6),
+    (2.5, 0.45, 2.05),
+    (3.0, 0.5, 2.5),
+    (4.0, 0.7, 3.3),
+    (5.0, 0.8, 4.2),
+    (6.0, 1.0, 5.0),
+    (8.0, 1.25, 6.8),
+    (10.0, 1.5, 8.5),
+    (12.0, 1.75, 10.2),
+    (16.0, 2.0, 14.0),
+    (20.0, 2.5, 17.5),
+    (24.0, 3.0, 21.0),
+)
 
 WORM_FEATURE_ANGLE = math.pi / 2  # rad about z: worm keyway and set screw on +y
-FLAT_DEPTH_SHARE = 0.1   # x bore diameter: depth of each flat of a double-D bore
-MAX_FLAT_SHARE = 0.25    # x bore diameter: deepest flat allowed
-SETSCREW_SHARE = 0.5     # x bore diameter: largest set screw size
-MIN_WALL_SHARE = 0.2     # x the radius a bore feature sits under: wall kept outside it
-MIN_ENGAGEMENT = 1.0     # x nominal diameter: thread engagement of the set screw
+FLAT_DEPTH_SHARE = 0.1  # x bore diameter: depth of each flat of a double-D bore
+MAX_FLAT_SHARE = 0.25  # x bore diameter: deepest flat allowed
+SETSCREW_SHARE = 0.5  # x bore diameter: largest set screw size
+MIN_WALL_SHARE = 0.2  # x the radius a bore feature sits under: wall kept outside it
+MIN_ENGAGEMENT = 1.0  # x nominal diameter: thread engagement of the set screw
 
 
 @dataclass(frozen=True)
@@ -196,15 +219,19 @@ def _keyway(design: Design, bore: float, prefix: str, length: float) -> Keyway:
     """The keyway of a bore of diameter ``bore``; keys ``{prefix}_keyway_width/_depth``."""
     row = din6885_row(bore)
     width_key, depth_key = f"{prefix}_keyway_width", f"{prefix}_keyway_depth"
-    if row is None and (getattr(design.params, width_key) is None
-                        or getattr(design.params, depth_key) is None):
-        raise DesignError(f"{prefix}_bore_diameter {bore:g} mm is outside the DIN 6885-1 "
-                          f"keyway table (6 < d <= 230 mm): set {width_key} and {depth_key}",
-                          f"{prefix}_bore_diameter")
+    if row is None and (
+        getattr(design.params, width_key) is None or getattr(design.params, depth_key) is None
+    ):
+        raise DesignError(
+            f"{prefix}_bore_diameter {bore:g} mm is outside the DIN 6885-1 "
+            f"keyway table (6 < d <= 230 mm): set {width_key} and {depth_key}",
+            f"{prefix}_bore_diameter",
+        )
     width, w_rule = _given(design, width_key, row.b if row else 0.0)
     depth, d_rule = _given(design, depth_key, row.t2 if row else 0.0)
     rule = {(True, True): "DIN 6885-1", (False, False): "override"}.get(
-        (w_rule, d_rule), "DIN 6885-1 width" if w_rule else "DIN 6885-1 depth")
+        (w_rule, d_rule), "DIN 6885-1 width" if w_rule else "DIN 6885-1 depth"
+    )
     return Keyway(bore, rule, width=width, depth=depth, length=length, row=row)
 
 
@@ -226,17 +253,21 @@ def worm_feature(design: Design) -> BoreFeature | None:
         if p.worm_setscrew_size is None:
             size = setscrew_size(bore)
             if size is None:
-                raise DesignError(f"worm_bore_diameter {bore:g} mm is too small for a set "
-                                  f"screw (smallest M{ISO261_COARSE[0][0]:g} needs a "
-                                  f"{ISO261_COARSE[0][0] / SETSCREW_SHARE:g} mm bore)",
-                                  "worm_bore_diameter")
+                raise DesignError(
+                    f"worm_bore_diameter {bore:g} mm is too small for a set "
+                    f"screw (smallest M{ISO261_COARSE[0][0]:g} needs a "
+                    f"{ISO261_COARSE[0][0] / SETSCREW_SHARE:g} mm bore)",
+                    "worm_bore_diameter",
+                )
             return SetScrew(bore, f"largest D <= {SETSCREW_SHARE:g} x bore", *size)
         size = next((s for s in ISO261_COARSE if s[0] == p.worm_setscrew_size), None)
         if size is None:
-            raise DesignError(f"worm_setscrew_size {p.worm_setscrew_size:g} mm is not an ISO 261 "
-                              f"coarse size: use one of "
-                              f"{', '.join(f'{s[0]:g}' for s in ISO261_COARSE)}",
-                              "worm_setscrew_size")
+            raise DesignError(
+                f"worm_setscrew_size {p.worm_setscrew_size:g} mm is not an ISO 261 "
+                f"coarse size: use one of "
+                f"{', '.join(f'{s[0]:g}' for s in ISO261_COARSE)}",
+                "worm_setscrew_size",
+            )
         return SetScrew(bore, "override", *size)
     return None
 
@@ -276,20 +307,35 @@ def summary(feature: BoreFeature | None) -> dict[str, Any]:
     """Plain dict of a resolved bore feature for ``info`` and ``report.json`` (mm)."""
     if feature is None:
         return {"kind": BoreFeatureKind.NONE}
-    out: dict[str, Any] = {"kind": feature.kind, "rule": feature.rule,
-           "bore_diameter_mm": feature.bore_diameter}
+    out: dict[str, Any] = {
+        "kind": feature.kind,
+        "rule": feature.rule,
+        "bore_diameter_mm": feature.bore_diameter,
+    }
     if isinstance(feature, Keyway):
-        out.update(standard="DIN 6885-1 parallel key form A, hub keyway",
-                   width_mm=feature.width, depth_mm=feature.depth,
-                   bottom_radius_mm=feature.bottom_radius, length_mm=feature.length)
+        out.update(
+            standard="DIN 6885-1 parallel key form A, hub keyway",
+            width_mm=feature.width,
+            depth_mm=feature.depth,
+            bottom_radius_mm=feature.bottom_radius,
+            length_mm=feature.length,
+        )
         if feature.row is not None:
             r = feature.row
-            out.update(din6885_row_mm=[r.d_over, r.d_upto], key_mm=[r.b, r.h],
-                       shaft_keyseat_depth_t1_mm=r.t1, hub_keyway_depth_t2_mm=r.t2)
+            out.update(
+                din6885_row_mm=[r.d_over, r.d_upto],
+                key_mm=[r.b, r.h],
+                shaft_keyseat_depth_t1_mm=r.t1,
+                hub_keyway_depth_t2_mm=r.t2,
+            )
     elif isinstance(feature, DoubleFlat):
         out.update(flat_depth_mm=feature.depth, across_flats_mm=feature.across_flats)
     else:
         feature = cast(SetScrew, feature)
-        out.update(thread=feature.thread, pitch_mm=feature.pitch,
-                   tap_drill_diameter_mm=feature.tap_drill, axial_position_mm=0.0)
+        out.update(
+            thread=feature.thread,
+            pitch_mm=feature.pitch,
+            tap_drill_diameter_mm=feature.tap_drill,
+            axial_position_mm=0.0,
+        )
     return out

@@ -76,13 +76,15 @@ def number_problem(value: Any, allowed: Range) -> tuple[float, str | None]:
     if not math.isfinite(x):
         return math.nan, "must be a finite number"
     if not allowed.contains(x):
-        return math.nan, (f"is out of range {allowed.text()}"
-                          + (f" ({allowed.why})" if allowed.why else ""))
+        return math.nan, (
+            f"is out of range {allowed.text()}" + (f" ({allowed.why})" if allowed.why else "")
+        )
     return x, None
 
 
-def checked_argument(value: Any, argument: str, allowed: Range, *,
-                     value_text: str | None = None) -> float:
+def checked_argument(
+    value: Any, argument: str, allowed: Range, *, value_text: str | None = None
+) -> float:
     """``value`` as a float, checked finite and inside ``allowed``, for a library argument.
 
     Args:
@@ -103,9 +105,18 @@ def checked_argument(value: Any, argument: str, allowed: Range, *,
     return x
 
 
-def checked_number(value: Any, name: str, lo: float | None = None, hi: float | None = None, *,
-                   lo_open: bool = False, hi_open: bool = False, unit: str = "",
-                   why: str = "", shown: str | None = None) -> float:
+def checked_number(
+    value: Any,
+    name: str,
+    lo: float | None = None,
+    hi: float | None = None,
+    *,
+    lo_open: bool = False,
+    hi_open: bool = False,
+    unit: str = "",
+    why: str = "",
+    shown: str | None = None,
+) -> float:
     """``value`` as a float, checked finite and inside ``lo``..``hi``, or a DesignError.
 
     Args:

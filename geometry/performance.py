@@ -72,16 +72,21 @@ from .meshing import contact_lines
 ROLLER_SPINS: tuple[str, ...] = tuple(spin.value for spin in RollerSpin)
 """The values of :class:`~rollerworm.geometry.choices.RollerSpin`, plain strings (CLI choices)."""
 
-QUANTITIES = ("induced_curvature", "lubrication_angle", "entrainment_velocity",
-              "sliding_velocity")
+QUANTITIES = ("induced_curvature", "lubrication_angle", "entrainment_velocity", "sliding_velocity")
 """Names of the per-point quantities of :class:`ContactLineMetrics`, in report order."""
 
-UNITS = {"induced_curvature": "1/mm", "lubrication_angle": "deg",
-         "entrainment_velocity": "mm/s", "sliding_velocity": "mm/s"}
-LABELS = {"induced_curvature": "induced normal curvature",
-          "lubrication_angle": "lubrication angle",
-          "entrainment_velocity": "relative entrainment velocity",
-          "sliding_velocity": "sliding velocity"}
+UNITS = {
+    "induced_curvature": "1/mm",
+    "lubrication_angle": "deg",
+    "entrainment_velocity": "mm/s",
+    "sliding_velocity": "mm/s",
+}
+LABELS = {
+    "induced_curvature": "induced normal curvature",
+    "lubrication_angle": "lubrication angle",
+    "entrainment_velocity": "relative entrainment velocity",
+    "sliding_velocity": "sliding velocity",
+}
 
 _H = 1e-3  # step of the 4th-order central differences (mm in u, rad in p)
 _STENCIL = ((-2.0, 1.0 / 12.0), (-1.0, -8.0 / 12.0), (1.0, 8.0 / 12.0), (2.0, -1.0 / 12.0))
@@ -127,10 +132,10 @@ class ContactFrame:
         return self.worm_curvature - self.roller_curvature
 
 
-def _second_derivatives(env: Envelope, u: FloatArray, p: FloatArray,
-                        flank: str) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """``(r_uu, r_up, r_pp)`` of the flank by 4th-order differences of the analytic ``r_u, r_p``.
-    """
+def _second_derivatives(
+    env: Envelope, u: FloatArray, p: FloatArray, flank: str
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """``(r_uu, r_up, r_pp)`` of the flank by 4th-order differences of the analytic ``r_u, r_p``."""
     r_uu = sum(w * env.flank_derivatives(u + k * _H, p, flank)[0] for k, w in _STENCIL) / _H
     d_p = [(w, env.flank_derivatives(u, p + k * _H, flank)) for k, w in _STENCIL]
     r_up = sum(w * d[0] for w, d in d_p) / _H
@@ -138,19 +143,23 @@ def _second_derivatives(env: Envelope, u: FloatArray, p: FloatArray,
     return cast(FloatArray, r_uu), cast(FloatArray, r_up), cast(FloatArray, r_pp)
 
 
-def _normal_curvature(r_u: FloatArray, r_p: FloatArray,
-                      second: tuple[FloatArray, FloatArray, FloatArray], n: FloatArray,
-                      d: FloatArray) -> FloatArray:
-    """Normal curvature (1/mm, sign of ``n``) of a parametric surface in tangent direction ``d``.
-    """
+def _normal_curvature(
+    r_u: FloatArray,
+    r_p: FloatArray,
+    second: tuple[FloatArray, FloatArray, FloatArray],
+    n: FloatArray,
+    d: FloatArray,
+) -> FloatArray:
+    """Normal curvature (1/mm, sign of ``n``) of a parametric surface in tangent direction ``d``."""
     e, f, g = _dot(r_u, r_u), _dot(r_u, r_p), _dot(r_p, r_p)
     bu, bp = _dot(d, r_u), _dot(d, r_p)
     det = e * g - f * f
     a = (g * bu - f * bp) / det  # d = a r_u + b r_p (d lies in the tangent plane)
     b = (e * bp - f * bu) / det
     big_l, big_m, big_n = (_dot(s, n) for s in second)
-    return ((big_l * a * a + 2 * big_m * a * b + big_n * b * b)
-            / (e * a * a + 2 * f * a * b + g * b * b))
+    return (big_l * a * a + 2 * big_m * a * b + big_n * b * b) / (
+        e * a * a + 2 * f * a * b + g * b * b
+    )
 
 
 def contact_frame(env: Envelope, u: Floats, phi2: Floats, flank: str) -> ContactFrame:
@@ -173,10 +182,11 @@ def contact_frame(env: Envelope, u: Floats, phi2: Floats, flank: str) -> Contact
     q = np.cross(n, t)
     th = env.theta(u, phi2, flank)
     e_theta = env.vector_to_worm(
-        np.stack([-np.sin(th), np.cos(th), np.zeros_like(th)], -1), p, phi2)
+        np.stack([-np.sin(th), np.cos(th), np.zeros_like(th)], -1), p, phi2
+    )
     v = env.relative_velocity(env.roller_point(th, u), p, phi2)
     k_worm = _normal_curvature(r_u, r_p, _second_derivatives(env, u, p, flank), n, q)
-    k_roller = -_dot(q, e_theta) ** 2 / env.R
+    k_roller = -(_dot(q, e_theta) ** 2) / env.R
     return ContactFrame(n, t, q, e_theta, r_u, r_p, v, k_worm, k_roller)
 
 
@@ -199,8 +209,9 @@ def rolling_spin(env: Envelope, u_mid: Floats, phi2: Floats, flank: str) -> Floa
     return -_dot(f.v, f.e_theta) / env.R
 
 
-def point_quantities(env: Envelope, u: Floats, phi2: Floats, flank: str,
-                     spin: Floats = 0.0) -> dict[str, FloatArray]:
+def point_quantities(
+    env: Envelope, u: Floats, phi2: Floats, flank: str, spin: Floats = 0.0
+) -> dict[str, FloatArray]:
     """Meshing quantities at contact points.
 
     Args:
@@ -218,8 +229,7 @@ def point_quantities(env: Envelope, u: Floats, phi2: Floats, flank: str,
     v_s = f.v + (np.asarray(spin, float) * env.R)[..., None] * f.e_theta
     return {
         "induced_curvature": np.abs(f.induced_curvature),
-        "lubrication_angle": np.degrees(np.arctan2(np.abs(_dot(v_s, f.q)),
-                                                   np.abs(_dot(v_s, f.t)))),
+        "lubrication_angle": np.degrees(np.arctan2(np.abs(_dot(v_s, f.q)), np.abs(_dot(v_s, f.t)))),
         "entrainment_velocity": np.abs(_dot(0.5 * v_s - f.r_p, f.q)),
         "sliding_velocity": np.linalg.norm(v_s, axis=-1),
     }
@@ -317,12 +327,14 @@ def check_analysis_inputs(phi1: float, roller_spin: str) -> None:
     if not finite:
         raise DesignError(f"phi1 must be a finite angle in rad, got {phi1!r}", "phi1")
     if roller_spin not in ROLLER_SPINS:
-        raise DesignError(f"roller_spin {roller_spin!r} is not one of "
-                          f"{', '.join(ROLLER_SPINS)}", "roller_spin")
+        raise DesignError(
+            f"roller_spin {roller_spin!r} is not one of {', '.join(ROLLER_SPINS)}", "roller_spin"
+        )
 
 
-def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = RollerSpin.FIXED,
-                 n_u: int = 200) -> MeshAnalysis:
+def analyze_mesh(
+    design: Design, phi1: float = 0.0, roller_spin: str = RollerSpin.FIXED, n_u: int = 200
+) -> MeshAnalysis:
     """Quantities along the contact line of every roller in mesh at worm angle ``phi1``.
 
     Args:
@@ -356,11 +368,20 @@ def analyze_mesh(design: Design, phi1: float = 0.0, roller_spin: str = RollerSpi
             act = lines[flank]["active"][0, j]
             spin = 0.0
             if roller_spin == RollerSpin.ROLLING:
-                spin = float(rolling_spin(env, 0.5 * (u[act].min() + u[act].max()), phi2[j],
-                                          flank))
+                spin = float(rolling_spin(env, 0.5 * (u[act].min() + u[act].max()), phi2[j], flank))
             values = point_quantities(env, u[act], phi2[j], flank, spin)
-            out.append(ContactLineMetrics(
-                pair=pair, roller=int(j), flank=flank, phi1=float(phi1), phi2=float(phi2[j]),
-                spin=spin, u=u[act], theta=lines[flank]["theta"][0, j][act],
-                points=lines[flank]["points"][0, j][act], values=values))
+            out.append(
+                ContactLineMetrics(
+                    pair=pair,
+                    roller=int(j),
+                    flank=flank,
+                    phi1=float(phi1),
+                    phi2=float(phi2[j]),
+                    spin=spin,
+                    u=u[act],
+                    theta=lines[flank]["theta"][0, j][act],
+                    points=lines[flank]["points"][0, j][act],
+                    values=values,
+                )
+            )
     return MeshAnalysis(float(phi1), RollerSpin(roller_spin), len(rollers), tuple(out))

@@ -27,8 +27,11 @@ PAPER_PARAMETERS = ("roller_radius", "throat_coefficient", "centre_distance", "r
 
 def numeric_keys() -> dict[str, type]:
     """Design keys a study can vary: name -> ``int`` or ``float``."""
-    return {f.name: f.metadata["kind"] for f in dataclasses.fields(DriveParams)
-            if f.metadata["kind"] in (int, float)}
+    return {
+        f.name: f.metadata["kind"]
+        for f in dataclasses.fields(DriveParams)
+        if f.metadata["kind"] in (int, float)
+    }
 
 
 @dataclass(frozen=True)
@@ -86,8 +89,13 @@ class StudyResult:
     points: tuple[StudyPoint, ...]
 
 
-def evaluate_point(params: DriveParams, name: str, value: float, phi1: float = 0.0,
-                   roller_spin: str = RollerSpin.FIXED) -> StudyPoint:
+def evaluate_point(
+    params: DriveParams,
+    name: str,
+    value: float,
+    phi1: float = 0.0,
+    roller_spin: str = RollerSpin.FIXED,
+) -> StudyPoint:
     """Resolve the design with ``name = value`` and average each pair's quantities.
 
     Args:
@@ -105,9 +113,16 @@ def evaluate_point(params: DriveParams, name: str, value: float, phi1: float = 0
     except DesignError as exc:
         return StudyPoint(value, False, str(exc), 0, ())
     analysis = analyze_mesh(design, phi1, roller_spin)
-    pairs = tuple(PairMean(line.pair, pair_label(line.pair, analysis.n_pairs), line.flank,
-                           line.phi2, {q: line.mean(q) for q in QUANTITIES})
-                  for line in analysis.lines)
+    pairs = tuple(
+        PairMean(
+            line.pair,
+            pair_label(line.pair, analysis.n_pairs),
+            line.flank,
+            line.phi2,
+            {q: line.mean(q) for q in QUANTITIES},
+        )
+        for line in analysis.lines
+    )
     return StudyPoint(value, True, "", analysis.n_pairs, pairs)
 
 
@@ -115,9 +130,15 @@ def _evaluate(job: tuple[DriveParams, str, float, float, str]) -> StudyPoint:
     return evaluate_point(*job)
 
 
-def run_study(params: DriveParams, name: str, values: Sequence[float], phi1: float = 0.0,
-              roller_spin: str = RollerSpin.FIXED, workers: int | None = None,
-              progress: Callable[[], None] | None = None) -> StudyResult:
+def run_study(
+    params: DriveParams,
+    name: str,
+    values: Sequence[float],
+    phi1: float = 0.0,
+    roller_spin: str = RollerSpin.FIXED,
+    workers: int | None = None,
+    progress: Callable[[], None] | None = None,
+) -> StudyResult:
     """Evaluate every value of a parameter study.
 
     Resolving a design (its length rule and undercut checks) dominates the cost, so points
@@ -141,8 +162,10 @@ def run_study(params: DriveParams, name: str, values: Sequence[float], phi1: flo
             parameter named is the argument's.
     """
     if name not in numeric_keys():
-        raise DesignError(f"name {name!r} is not a numeric design key; use one of "
-                          f"{', '.join(numeric_keys())}", "name")
+        raise DesignError(
+            f"name {name!r} is not a numeric design key; use one of {', '.join(numeric_keys())}",
+            "name",
+        )
     check_analysis_inputs(phi1, roller_spin)
     if not values:
         raise DesignError("values is empty", "values")

@@ -71,18 +71,25 @@ def roller_tracks(result: StudyResult, band: float | None = None) -> list[Roller
         for point in points:
             now = [pm for pm in point.pairs if pm.flank == flank]
             # nearest first: each pair continues at most one track, each track takes one pair
-            links = sorted((abs(pm.phi2 - track[-1][1].phi2), i, j)
-                           for i, pm in enumerate(now) for j, track in enumerate(running))
+            links = sorted(
+                (abs(pm.phi2 - track[-1][1].phi2), i, j)
+                for i, pm in enumerate(now)
+                for j, track in enumerate(running)
+            )
             paired: dict[int, int] = {}
             continued: dict[int, int] = {}
             for gap, i, j in links:
                 if gap <= band and i not in paired and j not in continued:
                     paired[i], continued[j] = j, i
             ended += [track for j, track in enumerate(running) if j not in continued]
-            running = ([running[paired[i]] + [(point.value, pm)] if i in paired
-                        else [(point.value, pm)] for i, pm in enumerate(now)])
-        tracks += [RollerTrack(flank, tuple(v for v, _ in t), tuple(pm for _, pm in t))
-                   for t in ended + running]
+            running = [
+                running[paired[i]] + [(point.value, pm)] if i in paired else [(point.value, pm)]
+                for i, pm in enumerate(now)
+            ]
+        tracks += [
+            RollerTrack(flank, tuple(v for v, _ in t), tuple(pm for _, pm in t))
+            for t in ended + running
+        ]
     return sorted(tracks, key=lambda t: (t.flank, t.phi2))
 
 
@@ -102,5 +109,8 @@ def pair_count_changes(result: StudyResult) -> list[tuple[float, int, int]]:
     """``(x, before, after)`` midway between neighbouring feasible values whose number of
     rollers in mesh differs."""
     ok = sorted((p for p in result.points if p.feasible), key=lambda p: p.value)
-    return [((a.value + b.value) / 2, a.n_pairs, b.n_pairs)
-            for a, b in pairwise(ok) if a.n_pairs != b.n_pairs]
+    return [
+        ((a.value + b.value) / 2, a.n_pairs, b.n_pairs)
+        for a, b in pairwise(ok)
+        if a.n_pairs != b.n_pairs
+    ]

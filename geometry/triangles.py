@@ -71,7 +71,8 @@ def mesh_volume(vertices: np.ndarray, triangles: np.ndarray) -> float:
 
 
 def _separated_float32(
-        vertices: np.ndarray) -> tuple[NDArray[np.float32], NDArray[np.float32], Ints]:
+    vertices: np.ndarray,
+) -> tuple[NDArray[np.float32], NDArray[np.float32], Ints]:
     """float32 vertices, coincident ones moved apart: (points (n, 3), unique (n, 3), inverse (n,)),
     ``unique`` the points in lexicographic order and ``unique[inverse] == points``."""
     points = np.asarray(vertices).astype(np.float32)
@@ -103,8 +104,7 @@ def float32_triangles(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray
     return _separated_float32(vertices)[0][np.asarray(triangles)]
 
 
-def float32_welded(vertices: np.ndarray,
-                   triangles: np.ndarray) -> tuple[NDArray[np.float32], Ints]:
+def float32_welded(vertices: np.ndarray, triangles: np.ndarray) -> tuple[NDArray[np.float32], Ints]:
     """The mesh as an STL reader reads back its :func:`float32_triangles` file, welded.
 
     The triangles equal those of ``welded(float32_triangles(vertices, triangles))``, found on
@@ -119,8 +119,7 @@ def float32_welded(vertices: np.ndarray,
 
 
 def welded(corners: np.ndarray) -> tuple[np.ndarray, Ints]:
-    """Vertices and triangles of (m, 3, 3) corners joined by equal coordinates (an STL reader).
-    """
+    """Vertices and triangles of (m, 3, 3) corners joined by equal coordinates (an STL reader)."""
     vertices, inverse, _ = unique_rows(corners.reshape(-1, 3))
     return vertices, inverse.reshape(-1, 3)
 

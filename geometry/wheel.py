@@ -52,10 +52,18 @@ class WheelLayout:
     def of(cls, design: Design) -> WheelLayout:
         """The wheel of ``design``."""
         bore = design.wheel_bore_diameter / 2
-        return cls(a=design.a, R=design.R, z2=design.z2, u_min=design.u_min, u_max=design.u_max,
-                   pin_radius=design.pin_diameter / 2, thickness=design.wheel_thickness,
-                   bore_radius=bore, outer_radius=design.a + DISK_OVERHANG * design.R,
-                   hub_radius=min(design.a - design.R, bore + design.R))
+        return cls(
+            a=design.a,
+            R=design.R,
+            z2=design.z2,
+            u_min=design.u_min,
+            u_max=design.u_max,
+            pin_radius=design.pin_diameter / 2,
+            thickness=design.wheel_thickness,
+            bore_radius=bore,
+            outer_radius=design.a + DISK_OVERHANG * design.R,
+            hub_radius=min(design.a - design.R, bore + design.R),
+        )
 
     @property
     def back(self) -> float:
@@ -69,8 +77,11 @@ class WheelLayout:
     def part_names(self) -> list[str]:
         """Names of the parts as users read them: ``disk``, ``roller_01`` .., ``pin_01`` .."""
         width = max(2, len(str(self.z2)))
-        return (["disk"] + [f"roller_{j + 1:0{width}d}" for j in range(self.z2)]
-                + [f"pin_{j + 1:0{width}d}" for j in range(self.z2)])
+        return (
+            ["disk"]
+            + [f"roller_{j + 1:0{width}d}" for j in range(self.z2)]
+            + [f"pin_{j + 1:0{width}d}" for j in range(self.z2)]
+        )
 
 
 def roller_number(design: Design, index: int) -> int:

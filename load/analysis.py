@@ -12,13 +12,15 @@ thickness (:mod:`rollerworm.load.ehl`) and film parameter; efficiency both ways
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..geometry import catalogue
+from ..geometry.choices import Flank, RollerSpin
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.numbers import Range
@@ -30,7 +32,6 @@ from .compliance import PalmgrenLine
 from .life import RatingLife, rating_life
 from .sharing import Sharing, solve_sharing
 from .slices import LineSlices, line_slices
-from ..geometry.choices import Flank, RollerSpin
 
 if TYPE_CHECKING:
     from ..contact.errors import AssemblyErrors, ErrorsArgument
@@ -153,8 +154,13 @@ class LoadInputs:
     slices: int
 
 
-def load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerSpin.FIXED, steps: Any = 24,
-                slices: Any = 40) -> LoadInputs:
+def load_inputs(
+    torque_nm: Any,
+    speed_rpm: Any,
+    roller_spin: str = RollerSpin.FIXED,
+    steps: Any = 24,
+    slices: Any = 40,
+) -> LoadInputs:
     """Check the operating point of a load analysis against :data:`LOAD_RANGES`.
 
     Numbers or their text (the command line passes its options as typed).
@@ -170,13 +176,22 @@ def load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerSpin.FI
     torque = LOAD_RANGES["torque_nm"].check(torque_nm, "torque_nm")
     speed = LOAD_RANGES["speed_rpm"].check(speed_rpm, "speed_rpm")
     check_analysis_inputs(0.0, roller_spin)
-    return LoadInputs(torque, speed, roller_spin,
-                      int(LOAD_RANGES["steps"].check(steps, "steps")),
-                      int(LOAD_RANGES["slices"].check(slices, "slices")))
+    return LoadInputs(
+        torque,
+        speed,
+        roller_spin,
+        int(LOAD_RANGES["steps"].check(steps, "steps")),
+        int(LOAD_RANGES["slices"].check(slices, "slices")),
+    )
 
 
-def check_load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerSpin.FIXED,
-                      steps: Any = 24, slices: Any = 40) -> None:
+def check_load_inputs(
+    torque_nm: Any,
+    speed_rpm: Any,
+    roller_spin: str = RollerSpin.FIXED,
+    steps: Any = 24,
+    slices: Any = 40,
+) -> None:
     """Validate the operating point of a load analysis: :func:`load_inputs` without its answer.
 
     Raises:
@@ -185,8 +200,13 @@ def check_load_inputs(torque_nm: Any, speed_rpm: Any, roller_spin: str = RollerS
     load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
 
 
-def _gaps(design: Design, errors: AssemblyErrors | None, lines: tuple[LineSlices, ...],
-          phi1: float, backlash: float) -> list[FloatArray] | None:
+def _gaps(
+    design: Design,
+    errors: AssemblyErrors | None,
+    lines: tuple[LineSlices, ...],
+    phi1: float,
+    backlash: float,
+) -> list[FloatArray] | None:
     """Initial normal gaps of every line under assembly errors (``None``: the nominal drive).
 
     :func:`rollerworm.contact.tca.contact_gaps` gives, per flank, the gap along each roller's
@@ -203,8 +223,9 @@ def _gaps(design: Design, errors: AssemblyErrors | None, lines: tuple[LineSlices
     from ..contact.tca import contact_gaps
     from ..geometry.wheel import roller_number
 
-    found = {f: {j: (u, g) for j, u, g in contact_gaps(design, errors, phi1, f, n_u=81)}
-             for f in FLANKS}
+    found = {
+        f: {j: (u, g) for j, u, g in contact_gaps(design, errors, phi1, f, n_u=81)} for f in FLANKS
+    }
     out: list[FloatArray] = []
     for line in lines:
         hit = found[line.flank].get(roller_number(design, line.roller))
@@ -227,9 +248,12 @@ def _gaps(design: Design, errors: AssemblyErrors | None, lines: tuple[LineSlices
     return out
 
 
-def _extreme(design: Design, steps: tuple[StepLoad, ...],
-             values: list[tuple[FloatArray, ...]],
-             pick: Callable[[FloatArray], Any]) -> Extreme:
+def _extreme(
+    design: Design,
+    steps: tuple[StepLoad, ...],
+    values: list[tuple[FloatArray, ...]],
+    pick: Callable[[FloatArray], Any],
+) -> Extreme:
     """Where ``values`` (per step, per line, per node) is extreme (``pick``: argmax or argmin)
     over the loaded nodes of the cycle."""
     best: Extreme | None = None
@@ -240,17 +264,29 @@ def _extreme(design: Design, steps: tuple[StepLoad, ...],
                 continue
             k = int(np.flatnonzero(mask)[pick(v[mask])])
             if best is None or pick(np.array([best.value, v[k]])) == 1:
-                best = Extreme(float(v[k]), math.degrees(st.phi1), line.pair,
-                               roller_number(design, line.roller), line.flank,
-                               float(line.u[k]))
+                best = Extreme(
+                    float(v[k]),
+                    math.degrees(st.phi1),
+                    line.pair,
+                    roller_number(design, line.roller),
+                    line.flank,
+                    float(line.u[k]),
+                )
     if best is None:
         raise ValueError("no loaded slice over the cycle")
     return best
 
 
-def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
-                  errors: ErrorsArgument = None, roller_spin: str = RollerSpin.FIXED, steps: int = 24,
-                  slices: int = 40, progress: Callable[[], object] | None = None) -> LoadResult:
+def load_analysis(
+    design: Design,
+    torque_nm: float,
+    speed_rpm: float,
+    errors: ErrorsArgument = None,
+    roller_spin: str = RollerSpin.FIXED,
+    steps: int = 24,
+    slices: int = 40,
+    progress: Callable[[], object] | None = None,
+) -> LoadResult:
     """Load sharing, Hertz pressure, film, efficiency and roller life over a mesh cycle.
 
     Args:
@@ -274,13 +310,14 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
     """
     check_load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
     p = design.params
-    e_star = hertz.effective_modulus(p.worm_youngs_modulus, p.worm_poisson_ratio,
-                                     p.roller_youngs_modulus, p.roller_poisson_ratio)
+    e_star = hertz.effective_modulus(
+        p.worm_youngs_modulus, p.worm_poisson_ratio, p.roller_youngs_modulus, p.roller_poisson_ratio
+    )
     law = PalmgrenLine(e_star)
     omega1 = 2 * math.pi * float(speed_rpm) / 60.0
     torque = float(torque_nm) * 1e3  # N mm
     mu = p.friction_coefficient
-    eta0 = p.lubricant_viscosity * 1e-6          # N s / mm^2
+    eta0 = p.lubricant_viscosity * 1e-6  # N s / mm^2
     alpha = p.lubricant_pressure_viscosity * 1e-3  # mm^2 / N
     pitch = 2 * math.pi / design.z1
     applied, backlash = _errors(design, errors, int(steps))
@@ -288,8 +325,7 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
     for k in range(int(steps)):
         phi1 = pitch * k / int(steps)
         lines = line_slices(design, phi1, int(slices) + 1, roller_spin)
-        gaps = _gaps(design, applied, lines, phi1,
-                     0.0 if backlash is None else float(backlash[k]))
+        gaps = _gaps(design, applied, lines, phi1, 0.0 if backlash is None else float(backlash[k]))
         share = solve_sharing(lines, torque, law, gaps)
         pres: list[FloatArray] = []
         half: list[FloatArray] = []
@@ -298,17 +334,40 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
         for line, q in zip(lines, share.line_loads):
             pres.append(hertz.max_pressure(q, line.curvature, e_star))
             half.append(hertz.half_width(q, line.curvature, e_star))
-            h = np.where(q > 0, ehl.min_film_thickness(np.maximum(q, 1e-300), line.curvature,
-                                                       e_star, eta0, alpha,
-                                                       line.entrainment * omega1), np.inf)
+            h = np.where(
+                q > 0,
+                ehl.min_film_thickness(
+                    np.maximum(q, 1e-300),
+                    line.curvature,
+                    e_star,
+                    eta0,
+                    alpha,
+                    line.entrainment * omega1,
+                ),
+                np.inf,
+            )
             film.append(h)
             lam.append(ehl.film_parameter(h * 1e3, p.worm_roughness, p.roller_roughness))
         worm = solve_sharing(lines, torque, law, gaps, mu, +1)
         wheel = solve_sharing(lines, torque, law, gaps, mu, -1)
-        losses = (efficiency.friction_power(lines, worm, mu),
-                  efficiency.friction_power(lines, wheel, mu))
-        out.append(StepLoad(phi1, lines, share, tuple(pres), tuple(half), tuple(film),
-                            tuple(lam), losses, torque * design.i21, worm))
+        losses = (
+            efficiency.friction_power(lines, worm, mu),
+            efficiency.friction_power(lines, wheel, mu),
+        )
+        out.append(
+            StepLoad(
+                phi1,
+                lines,
+                share,
+                tuple(pres),
+                tuple(half),
+                tuple(film),
+                tuple(lam),
+                losses,
+                torque * design.i21,
+                worm,
+            )
+        )
         if progress is not None:
             progress()
     steps_t = tuple(out)
@@ -321,20 +380,32 @@ def load_analysis(design: Design, torque_nm: float, speed_rpm: float,
     friction_w = sum(s.friction_power[0] for s in steps_t) / len(steps_t) * omega1 * 1e-3
     life = _life(design, steps_t, roller_spin, speed_rpm, pitch / int(steps))
     result: dict[str, Any] = dict(
-        torque_nm=float(torque_nm), speed_rpm=float(speed_rpm), roller_spin=roller_spin,
-        steps=steps_t, hertz_pressure_max_mpa=pmax.value, pressure_max=pmax,
-        film_thickness_min_um=hmin.value * 1e3, film_min=hmin,
-        film_parameter_min=lmin.value, efficiency_worm_driving=eta_worm,
-        efficiency_wheel_driving=eta_wheel, friction_power_w=friction_w, life=life,
-        omega1=omega1, e_star=e_star,
+        torque_nm=float(torque_nm),
+        speed_rpm=float(speed_rpm),
+        roller_spin=roller_spin,
+        steps=steps_t,
+        hertz_pressure_max_mpa=pmax.value,
+        pressure_max=pmax,
+        film_thickness_min_um=hmin.value * 1e3,
+        film_min=hmin,
+        film_parameter_min=lmin.value,
+        efficiency_worm_driving=eta_worm,
+        efficiency_wheel_driving=eta_wheel,
+        friction_power_w=friction_w,
+        life=life,
+        omega1=omega1,
+        e_star=e_star,
         errors=None if applied is None else applied.as_dict(),
-        backlash_arcsec=None if backlash is None else tuple(
-            float(math.degrees(b) * 3600) for b in backlash))
+        backlash_arcsec=None
+        if backlash is None
+        else tuple(float(math.degrees(b) * 3600) for b in backlash),
+    )
     return LoadResult(warnings=_warnings(design, result), **result)
 
 
-def _errors(design: Design, errors: ErrorsArgument,
-            steps: int) -> tuple[AssemblyErrors | None, FloatArray | None]:
+def _errors(
+    design: Design, errors: ErrorsArgument, steps: int
+) -> tuple[AssemblyErrors | None, FloatArray | None]:
     """Validated assembly errors (``None`` if all zero) and the backlash per step, rad."""
     if errors is None:
         return None, None
@@ -348,8 +419,9 @@ def _errors(design: Design, errors: ErrorsArgument,
     return checked, result.backlash_arcsec[:steps] * ARCSEC
 
 
-def _life(design: Design, steps: tuple[StepLoad, ...], roller_spin: str, speed_rpm: float,
-          step: float) -> RatingLife | None:
+def _life(
+    design: Design, steps: tuple[StepLoad, ...], roller_spin: str, speed_rpm: float, step: float
+) -> RatingLife | None:
     """Rating life of the catalogue roller from the loads of the cycle (``None``: none)."""
     part = catalogue.lookup(design.params.roller)
     if part is None or roller_spin != RollerSpin.ROLLING:
@@ -380,14 +452,18 @@ def _warnings(design: Design, r: dict[str, Any]) -> tuple[str, ...]:
     out: list[str] = []
     pm = r["pressure_max"]
     if r["hertz_pressure_max_mpa"] > p.allowable_contact_pressure:
-        out.append(f"Hertz pressure {pm.value:.0f} MPa exceeds allowable_contact_pressure "
-                   f"{p.allowable_contact_pressure:g} MPa (roller {pm.roller}, flank {pm.flank}, "
-                   f"u = {pm.u_mm:.2f} mm at phi1 = {pm.phi1_deg:.1f} deg)")
+        out.append(
+            f"Hertz pressure {pm.value:.0f} MPa exceeds allowable_contact_pressure "
+            f"{p.allowable_contact_pressure:g} MPa (roller {pm.roller}, flank {pm.flank}, "
+            f"u = {pm.u_mm:.2f} mm at phi1 = {pm.phi1_deg:.1f} deg)"
+        )
     if r["film_parameter_min"] < 1:
-        out.append(f"film parameter Lambda {r['film_parameter_min']:.2f} < 1: the roughness "
-                   f"peaks ({p.worm_roughness:g} and {p.roller_roughness:g} um Rq) break through "
-                   f"the {r['film_thickness_min_um']:.3f} um film (boundary lubrication); raise "
-                   "the viscosity or the speed, or finish the flanks finer")
+        out.append(
+            f"film parameter Lambda {r['film_parameter_min']:.2f} < 1: the roughness "
+            f"peaks ({p.worm_roughness:g} and {p.roller_roughness:g} um Rq) break through "
+            f"the {r['film_thickness_min_um']:.3f} um film (boundary lubrication); raise "
+            "the viscosity or the speed, or finish the flanks finer"
+        )
     edges: dict[str, float] = {}
     for st in r["steps"]:
         for line, q, pres in zip(st.lines, st.sharing.line_loads, st.pressure):
@@ -395,23 +471,36 @@ def _warnings(design: Design, r: dict[str, Any]) -> tuple[str, ...]:
                 if end in EDGES and q[k] > 0:
                     edges[end] = max(edges.get(end, 0.0), float(pres[k]))
     if edges:
-        out.append("edge loading: loaded contact lines run out at " + ", ".join(
-            f"the {end} (up to {value:.0f} MPa there)" for end, value in sorted(edges.items()))
-            + "; the line-contact pressure at an edge is a lower bound (crown or chamfer it)")
-    preload = [(float(f), st, line) for st in r["steps"]
-               for line, f in zip(st.lines, st.sharing.forces) if line.flank == Flank.A and f > 0]
+        out.append(
+            "edge loading: loaded contact lines run out at "
+            + ", ".join(
+                f"the {end} (up to {value:.0f} MPa there)" for end, value in sorted(edges.items())
+            )
+            + "; the line-contact pressure at an edge is a lower bound (crown or chamfer it)"
+        )
+    preload = [
+        (float(f), st, line)
+        for st in r["steps"]
+        for line, f in zip(st.lines, st.sharing.forces)
+        if line.flank == Flank.A and f > 0
+    ]
     if preload:
         f, st, line = max(preload, key=lambda x: x[0])
-        out.append(f"both flanks carry load: the assembly overlaps by up to "
-                   f"{-min(r['backlash_arcsec']):.1f} arcsec under the errors, so the idle "
-                   f"flank A is preloaded (up to {f:.0f} N on roller "
-                   f"{roller_number(design, line.roller)} at phi1 = "
-                   f"{math.degrees(st.phi1):.1f} deg)")
+        out.append(
+            f"both flanks carry load: the assembly overlaps by up to "
+            f"{-min(r['backlash_arcsec']):.1f} arcsec under the errors, so the idle "
+            f"flank A is preloaded (up to {f:.0f} N on roller "
+            f"{roller_number(design, line.roller)} at phi1 = "
+            f"{math.degrees(st.phi1):.1f} deg)"
+        )
     if r["efficiency_wheel_driving"] <= 0:
-        out.append(f"wheel-driving efficiency {r['efficiency_wheel_driving']:.2f} <= 0: the "
-                   "friction exceeds the wheel's power at this torque, so the wheel cannot drive "
-                   "the worm (self-locking, or a preload's friction at light load)")
+        out.append(
+            f"wheel-driving efficiency {r['efficiency_wheel_driving']:.2f} <= 0: the "
+            "friction exceeds the wheel's power at this torque, so the wheel cannot drive "
+            "the worm (self-locking, or a preload's friction at light load)"
+        )
     if catalogue.lookup(p.roller) is not None and r["roller_spin"] != RollerSpin.ROLLING:
-        out.append(f"roller {p.roller} is a rolling bearing: its rating life needs "
-                   "--roller-spin rolling")
+        out.append(
+            f"roller {p.roller} is a rolling bearing: its rating life needs --roller-spin rolling"
+        )
     return tuple(out)

@@ -44,18 +44,19 @@ class PalmgrenLine:
     @property
     def coefficient(self) -> float:
         """Dimensionless ``c = 3.84e-5 E*_steel^0.9``."""
-        return PALMGREN_CONSTANT * STEEL_E_STAR ** LOAD_EXPONENT
+        return PALMGREN_CONSTANT * STEEL_E_STAR**LOAD_EXPONENT
 
     def approach(self, line_load: Floats, length: float) -> FloatArray:
         """Approach ``delta`` (mm) under the line load ``q`` (N/mm) on a line of ``length`` mm."""
         q = np.maximum(np.asarray(line_load, float), 0.0)
-        return self.coefficient * (q / self.e_star) ** LOAD_EXPONENT * length ** LENGTH_EXPONENT
+        return self.coefficient * (q / self.e_star) ** LOAD_EXPONENT * length**LENGTH_EXPONENT
 
     def line_load(self, approach: Floats, length: float) -> FloatArray:
         """Line load ``q`` (N/mm) at the approach ``delta`` (mm; none where ``delta <= 0``)."""
         d = np.maximum(np.asarray(approach, float), 0.0)
-        return self.e_star * (d / (self.coefficient * length ** LENGTH_EXPONENT)) ** (
-            1.0 / LOAD_EXPONENT)
+        return self.e_star * (d / (self.coefficient * length**LENGTH_EXPONENT)) ** (
+            1.0 / LOAD_EXPONENT
+        )
 
     def stiffness(self, approach: Floats, length: float) -> FloatArray:
         """``dq/d delta`` (N/mm^2) at the approach ``delta``."""

@@ -22,8 +22,12 @@ from .slices import LineSlices
 
 def friction_power(lines: tuple[LineSlices, ...], sharing: Sharing, friction: float) -> float:
     """``sum mu q |v_s| ds`` over every slice, N mm/s at a worm speed of 1 rad/s."""
-    return float(sum(np.sum(friction * q * np.linalg.norm(line.sliding, axis=-1) * line.weights)
-                     for line, q in zip(lines, sharing.line_loads, strict=False)))
+    return float(
+        sum(
+            np.sum(friction * q * np.linalg.norm(line.sliding, axis=-1) * line.weights)
+            for line, q in zip(lines, sharing.line_loads, strict=False)
+        )
+    )
 
 
 def worm_driving(output_power: float, loss: float) -> float:

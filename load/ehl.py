@@ -26,8 +26,14 @@ COEFFICIENT = 2.65
 EXPONENTS = {"U": 0.70, "G": 0.54, "W": -0.13}
 
 
-def dimensionless_groups(line_load: Floats, curvature: Floats, e_star: float, viscosity: float,
-                         alpha: float, speed: Floats) -> tuple[FloatArray, float, FloatArray]:
+def dimensionless_groups(
+    line_load: Floats,
+    curvature: Floats,
+    e_star: float,
+    viscosity: float,
+    alpha: float,
+    speed: Floats,
+) -> tuple[FloatArray, float, FloatArray]:
     """Dowson-Higginson's ``(U, G, W)`` (dimensionless).
 
     Args:
@@ -40,12 +46,21 @@ def dimensionless_groups(line_load: Floats, curvature: Floats, e_star: float, vi
     """
     e_red = 2.0 * e_star
     r = 1.0 / np.asarray(curvature, float)
-    return (viscosity * np.asarray(speed, float) / (e_red * r), alpha * e_red,
-            np.asarray(line_load, float) / (e_red * r))
+    return (
+        viscosity * np.asarray(speed, float) / (e_red * r),
+        alpha * e_red,
+        np.asarray(line_load, float) / (e_red * r),
+    )
 
 
-def min_film_thickness(line_load: Floats, curvature: Floats, e_star: float, viscosity: float,
-                       alpha: float, speed: Floats) -> FloatArray:
+def min_film_thickness(
+    line_load: Floats,
+    curvature: Floats,
+    e_star: float,
+    viscosity: float,
+    alpha: float,
+    speed: Floats,
+) -> FloatArray:
     """Minimum film thickness ``h_min`` of the line contact, mm (arguments as
     :func:`dimensionless_groups`); 0 where the entrainment speed is 0."""
     u, g, w = dimensionless_groups(line_load, curvature, e_star, viscosity, alpha, speed)

@@ -52,9 +52,14 @@ class RatingLife:
     l10_hours: float
 
 
-def rating_life(part: CatalogueRoller, radial: ArrayLike, axial: ArrayLike, spin: ArrayLike,
-                step: float,
-                wheel_rpm: float) -> RatingLife:
+def rating_life(
+    part: CatalogueRoller,
+    radial: ArrayLike,
+    axial: ArrayLike,
+    spin: ArrayLike,
+    step: float,
+    wheel_rpm: float,
+) -> RatingLife:
     """The rating life of ``part`` from its samples over one pass through the mesh.
 
     Args:
@@ -71,9 +76,16 @@ def rating_life(part: CatalogueRoller, radial: ArrayLike, axial: ArrayLike, spin
     if turns <= 0 or not np.any(radial > 0):
         load, l10 = 0.0, math.inf
     else:
-        load = float((np.sum(radial ** p * spin) / np.sum(spin)) ** (1 / p))
+        load = float((np.sum(radial**p * spin) / np.sum(spin)) ** (1 / p))
         l10 = (part.dynamic_load_rating / load) ** p
     wheel_revs = l10 * 1e6 / turns if turns > 0 else math.inf
-    return RatingLife(part.designation, load, float(radial.max(initial=0.0)),
-                      float(np.max(np.abs(axial), initial=0.0)), turns, l10, wheel_revs,
-                      wheel_revs / (60.0 * wheel_rpm))
+    return RatingLife(
+        part.designation,
+        load,
+        float(radial.max(initial=0.0)),
+        float(np.max(np.abs(axial), initial=0.0)),
+        turns,
+        l10,
+        wheel_revs,
+        wheel_revs / (60.0 * wheel_rpm),
+    )

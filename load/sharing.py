@@ -30,7 +30,7 @@ from ..geometry.errors import DesignError
 from .compliance import PalmgrenLine
 from .slices import LineSlices
 
-_TOL = 1e-13   # relative moment residual of the solution
+_TOL = 1e-13  # relative moment residual of the solution
 _MAX_STEPS = 400
 
 
@@ -59,8 +59,9 @@ class Sharing:
         return self.forces / total if total > 0 else np.zeros_like(self.forces)
 
 
-def effective_arms(lines: tuple[LineSlices, ...], friction: float = 0.0,
-                   direction: int = 1) -> tuple[FloatArray, ...]:
+def effective_arms(
+    lines: tuple[LineSlices, ...], friction: float = 0.0, direction: int = 1
+) -> tuple[FloatArray, ...]:
     """Per line the arm ``a = -(h + d mu t . w)`` of its nodes, mm/rad (``t`` unit sliding)."""
     out = []
     for line in lines:
@@ -71,9 +72,14 @@ def effective_arms(lines: tuple[LineSlices, ...], friction: float = 0.0,
     return tuple(out)
 
 
-def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLine,
-                  gaps: Sequence[ArrayLike | None] | None = None, friction: float = 0.0,
-                  direction: int = 1) -> Sharing:
+def solve_sharing(
+    lines: tuple[LineSlices, ...],
+    torque: float,
+    law: PalmgrenLine,
+    gaps: Sequence[ArrayLike | None] | None = None,
+    friction: float = 0.0,
+    direction: int = 1,
+) -> Sharing:
     """The common elastic wheel angle and the load of every slice, balancing ``torque``.
 
     Args:
@@ -91,8 +97,10 @@ def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLin
         DesignError: No contact line can carry the torque.
     """
     arms = effective_arms(lines, friction, direction)
-    initial = [np.zeros_like(line.arm) if gaps is None or gaps[k] is None else np.asarray(gaps[k])
-               for k, line in enumerate(lines)]
+    initial = [
+        np.zeros_like(line.arm) if gaps is None or gaps[k] is None else np.asarray(gaps[k])
+        for k, line in enumerate(lines)
+    ]
     lengths = [line.length for line in lines]
 
     def moment(s: float) -> tuple[float, float]:
@@ -111,8 +119,10 @@ def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLin
             lo, hi = hi, hi + step
             step *= 2
             if step > 10.0:
-                raise DesignError("no roller in mesh carries the torque (the loaded flank has "
-                                  "no contact)", "torque")
+                raise DesignError(
+                    "no roller in mesh carries the torque (the loaded flank has no contact)",
+                    "torque",
+                )
     else:
         while moment(lo)[0] >= 0:
             hi, lo = lo, lo - step
@@ -132,10 +142,14 @@ def solve_sharing(lines: tuple[LineSlices, ...], torque: float, law: PalmgrenLin
         s = newton if newton is not None and lo < newton < hi else 0.5 * (lo + hi)
         if hi - lo <= 1e-16 * max(1.0, abs(s)):
             break
-    loads = tuple(law.line_load(-line.arm * s - g, length)
-                  for line, g, length in zip(lines, initial, lengths, strict=True))
-    forces = np.array([float(np.sum(q * line.weights))
-                       for q, line in zip(loads, lines, strict=True)])
-    achieved = sum(float(np.sum(q * a * line.weights))
-                   for q, a, line in zip(loads, arms, lines, strict=True))
+    loads = tuple(
+        law.line_load(-line.arm * s - g, length)
+        for line, g, length in zip(lines, initial, lengths, strict=True)
+    )
+    forces = np.array(
+        [float(np.sum(q * line.weights)) for q, line in zip(loads, lines, strict=True)]
+    )
+    achieved = sum(
+        float(np.sum(q * a * line.weights)) for q, a, line in zip(loads, arms, lines, strict=True)
+    )
     return Sharing(float(s), loads, forces, arms, achieved)

@@ -28,8 +28,8 @@ from ..geometry.envelope import FLANKS, Envelope
 from ..geometry.meshing import active_mask, contact_lines
 from ..geometry.performance import contact_frame, point_quantities, rolling_spin
 
-_COARSE = 161      # grid along u that brackets the ends of the active part
-_BISECTIONS = 48   # halvings of the bracket: far below round-off of the working length
+_COARSE = 161  # grid along u that brackets the ends of the active part
+_BISECTIONS = 48  # halvings of the bracket: far below round-off of the working length
 
 
 class LineEnd(StrEnum):
@@ -111,8 +111,15 @@ def _end_reason(design: Design, point: FloatArray, u: float, flank: str) -> Line
     return LineEnd.WORM_TIP if rho > design.tip_radius else LineEnd.WORM_END
 
 
-def _refine(design: Design, env: Envelope, inside: FloatArray, outside: FloatArray,
-            phi1: float, phi2: FloatArray, flank: str) -> tuple[FloatArray, FloatArray]:
+def _refine(
+    design: Design,
+    env: Envelope,
+    inside: FloatArray,
+    outside: FloatArray,
+    phi1: float,
+    phi2: FloatArray,
+    flank: str,
+) -> tuple[FloatArray, FloatArray]:
     """Bisect between active ``inside`` and inactive ``outside`` u values (arrays)."""
     inside, outside = inside.copy(), outside.copy()
     for _ in range(_BISECTIONS):
@@ -123,8 +130,9 @@ def _refine(design: Design, env: Envelope, inside: FloatArray, outside: FloatArr
     return inside, outside
 
 
-def line_slices(design: Design, phi1: float, n: int = 41,
-                roller_spin: str = RollerSpin.FIXED) -> tuple[LineSlices, ...]:
+def line_slices(
+    design: Design, phi1: float, n: int = 41, roller_spin: str = RollerSpin.FIXED
+) -> tuple[LineSlices, ...]:
     """Every active contact line at worm angle ``phi1``, sampled at ``n`` nodes.
 
     Args:
@@ -157,11 +165,13 @@ def line_slices(design: Design, phi1: float, n: int = 41,
         low_out = first > 0
         high_out = last < u.size - 1
         if low_out.any():
-            lo[low_out] = _refine(design, env, u[first[low_out]], u[first[low_out] - 1], phi1,
-                                  ph[low_out], flank)[0]
+            lo[low_out] = _refine(
+                design, env, u[first[low_out]], u[first[low_out] - 1], phi1, ph[low_out], flank
+            )[0]
         if high_out.any():
-            hi[high_out] = _refine(design, env, u[last[high_out]], u[last[high_out] + 1], phi1,
-                                   ph[high_out], flank)[0]
+            hi[high_out] = _refine(
+                design, env, u[last[high_out]], u[last[high_out] + 1], phi1, ph[high_out], flank
+            )[0]
         t = np.linspace(0.0, 1.0, n)
         uu = lo[:, None] + (hi - lo)[:, None] * t  # (L, n)
         pp = ph[:, None]
@@ -183,14 +193,30 @@ def line_slices(design: Design, phi1: float, n: int = 41,
         for k, j in enumerate(js):
             below = env.contact_point(max(lo[k] - 1e-7, 0.0), phi1, ph[k], flank)
             above = env.contact_point(hi[k] + 1e-7, phi1, ph[k], flank)
-            ends = (_end_reason(design, below, lo[k] - 1e-7, flank),
-                    _end_reason(design, above, hi[k] + 1e-7, flank))
-            out.append(LineSlices(
-                pair=pair_of[j], roller=j, flank=flank, phi1=float(phi1), phi2=float(ph[k]),
-                spin=float(spins[k]), u=uu[k], weights=weights[k],
-                arm=np.einsum("ij,ij->i", frame.n[k], w[k]), normal=frame.n[k], points=points[k],
-                wheel_motion=w[k], sliding=sliding[k], roller_axis=axis[k],
-                curvature=values["induced_curvature"][k],
-                entrainment=values["entrainment_velocity"][k], ends=ends))
+            ends = (
+                _end_reason(design, below, lo[k] - 1e-7, flank),
+                _end_reason(design, above, hi[k] + 1e-7, flank),
+            )
+            out.append(
+                LineSlices(
+                    pair=pair_of[j],
+                    roller=j,
+                    flank=flank,
+                    phi1=float(phi1),
+                    phi2=float(ph[k]),
+                    spin=float(spins[k]),
+                    u=uu[k],
+                    weights=weights[k],
+                    arm=np.einsum("ij,ij->i", frame.n[k], w[k]),
+                    normal=frame.n[k],
+                    points=points[k],
+                    wheel_motion=w[k],
+                    sliding=sliding[k],
+                    roller_axis=axis[k],
+                    curvature=values["induced_curvature"][k],
+                    entrainment=values["entrainment_velocity"][k],
+                    ends=ends,
+                )
+            )
     out.sort(key=lambda line: (line.pair, line.flank))
     return tuple(out)

@@ -27,8 +27,9 @@ def in_blank(design: Design, points: ArrayLike) -> BoolArray:
     inside = np.zeros(rho.shape, dtype=bool)
     for z_range, _ in design.sections():
         to_end = np.minimum(z - z_range[0], z_range[1] - z)
-        inside |= (to_end >= 0) & (rho <= design.tip_radius) & (
-            rho <= design.tip_radius - c + to_end)
+        inside |= (
+            (to_end >= 0) & (rho <= design.tip_radius) & (rho <= design.tip_radius - c + to_end)
+        )
     if design.layout == Layout.SPLIT:
         neck = split_neck_radius(design)
         g = design.split_gap / 2

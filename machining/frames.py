@@ -68,5 +68,6 @@ def machine_to_worm(points: ArrayLike, a_deg: Floats) -> FloatArray:
     a = np.radians(a_deg)
     c, s = np.cos(a), np.sin(a)
     xn, yn = points[..., 1], points[..., 2]
-    return np.stack([c * xn + s * yn, -s * xn + c * yn,
-                     np.broadcast_to(points[..., 0], xn.shape)], axis=-1)
+    return np.stack(
+        [c * xn + s * yn, -s * xn + c * yn, np.broadcast_to(points[..., 0], xn.shape)], axis=-1
+    )

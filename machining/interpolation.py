@@ -39,7 +39,7 @@ from ..geometry.meshing import active_mask
 from .frames import cutter_axis
 
 ERROR_SAMPLES = 15  # points sampled inside each segment between program points
-ERROR_U = 25        # contact-line points along the roller body per flank and sample
+ERROR_U = 25  # contact-line points along the roller body per flank and sample
 FLOOR_TABLE_TOL = 2e-4  # mm: linear interpolation error of the groove-floor table
 
 
@@ -112,16 +112,14 @@ def path_nodes(design: Design, phi1_lo: float, phi1_hi: float, tolerance: float)
 
 
 @overload
-def floor_error(design: Design, nodes: ArrayLike,
-                per_segment: Literal[False] = ...) -> float: ...
+def floor_error(design: Design, nodes: ArrayLike, per_segment: Literal[False] = ...) -> float: ...
 
 
 @overload
 def floor_error(design: Design, nodes: ArrayLike, per_segment: Literal[True]) -> FloatArray: ...
 
 
-def floor_error(design: Design, nodes: ArrayLike,
-                per_segment: bool = False) -> float | FloatArray:
+def floor_error(design: Design, nodes: ArrayLike, per_segment: bool = False) -> float | FloatArray:
     """Largest deviation (mm) of the linearly interpolated Z from the groove floor between nodes."""
     nodes = np.asarray(nodes, dtype=float)
     i21 = design.i21
@@ -137,8 +135,9 @@ def floor_error(design: Design, nodes: ArrayLike,
     return float(err.max())
 
 
-def sampled_flank_error(design: Design, nodes: ArrayLike, samples: int = ERROR_SAMPLES,
-                        n_u: int = ERROR_U) -> float:
+def sampled_flank_error(
+    design: Design, nodes: ArrayLike, samples: int = ERROR_SAMPLES, n_u: int = ERROR_U
+) -> float:
     """Largest flank error (mm) between program points, measured, not bounded.
 
     At ``samples`` worm angles inside each segment the contact points of the generating roller
@@ -163,7 +162,7 @@ def sampled_flank_error(design: Design, nodes: ArrayLike, samples: int = ERROR_S
     u = np.linspace(design.u_min, design.u_max, n_u)
     worst = 0.0
     for flank in FLANKS:
-        pts = env.flank_points(u[None, :], phi1[:, None], flank)        # S1
+        pts = env.flank_points(u[None, :], phi1[:, None], flank)  # S1
         keep = active_mask(design, pts, flank)
         # the contact points in the machine frame, with the blank at worm angle phi1:
         # X = z_n = z1 and Y = x_n; the rotation about the worm axis is exact

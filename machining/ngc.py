@@ -39,15 +39,23 @@ def program_text(toolpath: Toolpath, header: Sequence[str] = ()) -> str:
         The program, ``%``-delimited, one block per line.
     """
     tp, o = toolpath, toolpath.options
-    lines = ["%",
-             _comment("rollerworm machine: end-face roller enveloping worm, generating method")]
+    lines = [
+        "%",
+        _comment("rollerworm machine: end-face roller enveloping worm, generating method"),
+    ]
     lines += [_comment(h) for h in header]
-    lines += [_comment("X = worm axis z_n, Y = x_n, Z = y_n (worm axis to the cutter end face), "
-                       "A = blank angle deg, positive right-handed about +X"),
-              _comment("work zero: worm axis at the middle of the worm; at A0 the worm frame of "
-                       "worm.step lies on the machine: x1 -> Y, y1 -> Z, z1 -> X"),
-              "G21 G90 G94 G17 G40 G49 G80 G54",
-              "G61"]
+    lines += [
+        _comment(
+            "X = worm axis z_n, Y = x_n, Z = y_n (worm axis to the cutter end face), "
+            "A = blank angle deg, positive right-handed about +X"
+        ),
+        _comment(
+            "work zero: worm axis at the middle of the worm; at A0 the worm frame of "
+            "worm.step lies on the machine: x1 -> Y, y1 -> Z, z1 -> X"
+        ),
+        "G21 G90 G94 G17 G40 G49 G80 G54",
+        "G61",
+    ]
     spindle = f"S{o.rpm:.0f} M3"
     feed_mode = None
     for m in tp.moves():
@@ -56,8 +64,13 @@ def program_text(toolpath: Toolpath, header: Sequence[str] = ()) -> str:
         if m.kind == MoveKind.TOOL:
             if feed_mode is not None:
                 lines += ["M9", "M5", f"G0 Z{tp.safe_z:.{DIGITS}f}"]
-            lines += [f"T{m.tool} M6", f"G43 H{m.tool}", spindle, "M8",
-                      f"G0 Z{tp.safe_z:.{DIGITS}f}"]
+            lines += [
+                f"T{m.tool} M6",
+                f"G43 H{m.tool}",
+                spindle,
+                "M8",
+                f"G0 Z{tp.safe_z:.{DIGITS}f}",
+            ]
             feed_mode = feed_mode or "G94"
         elif m.kind == MoveKind.RAPID:
             lines.append("G0 " + _xyza(m.position))
@@ -73,5 +86,3 @@ def program_text(toolpath: Toolpath, header: Sequence[str] = ()) -> str:
 def feed_count(text: str) -> int:
     """Number of ``G1`` blocks of a program text."""
     return sum(1 for line in text.splitlines() if line.startswith("G1 "))
-
-

@@ -14,14 +14,14 @@ from dataclasses import dataclass, replace
 
 from ..geometry.numbers import Range, checked_argument
 
-FEED_RANGE = (1.0, 10000.0)       # mm/min, cutter end-face centre relative to the blank
-RPM_RANGE = (50.0, 40000.0)       # spindle, 1/min
-TOLERANCE_RANGE = (0.0, 0.1)      # mm, lower bound open
-DEFAULT_FEED = 150.0              # mm/min: a slotting feed for a 14 mm end mill in steel
-DEFAULT_RPM = 2000                # 1/min
-DEFAULT_STEPDOWN = 1.0            # mm
-DEFAULT_STOCK = 0.2               # mm
-DEFAULT_TOLERANCE = 0.002         # mm
+FEED_RANGE = (1.0, 10000.0)  # mm/min, cutter end-face centre relative to the blank
+RPM_RANGE = (50.0, 40000.0)  # spindle, 1/min
+TOLERANCE_RANGE = (0.0, 0.1)  # mm, lower bound open
+DEFAULT_FEED = 150.0  # mm/min: a slotting feed for a 14 mm end mill in steel
+DEFAULT_RPM = 2000  # 1/min
+DEFAULT_STEPDOWN = 1.0  # mm
+DEFAULT_STOCK = 0.2  # mm
+DEFAULT_TOLERANCE = 0.002  # mm
 
 
 @dataclass(frozen=True)
@@ -58,6 +58,7 @@ CUTTING_RANGES: dict[str, Range] = {
 }
 """Allowed value of each field of :class:`CuttingOptions` that no drive sets."""
 
+
 def cutting_ranges(roller_radius: float, groove_depth: float | None = None) -> dict[str, Range]:
     """:data:`CUTTING_RANGES` with the bounds of a drive.
 
@@ -67,11 +68,17 @@ def cutting_ranges(roller_radius: float, groove_depth: float | None = None) -> d
     """
     out = dict(CUTTING_RANGES)
     out["tool_diameter"] = replace(
-        out["tool_diameter"], hi=2 * roller_radius,
-        why=f"at most the roller diameter 2R = {2 * roller_radius:g} mm")
+        out["tool_diameter"],
+        hi=2 * roller_radius,
+        why=f"at most the roller diameter 2R = {2 * roller_radius:g} mm",
+    )
     if groove_depth is not None:
-        out["stock"] = replace(out["stock"], hi=groove_depth, hi_open=True,
-                               why=f"less than the groove depth {groove_depth:.3f} mm")
+        out["stock"] = replace(
+            out["stock"],
+            hi=groove_depth,
+            hi_open=True,
+            why=f"less than the groove depth {groove_depth:.3f} mm",
+        )
     return out
 
 
@@ -91,14 +98,18 @@ def check_ranges(options: CuttingOptions, roller_radius: float) -> CuttingOption
     """
     ranges = cutting_ranges(roller_radius)
     d = 2 * roller_radius if options.tool_diameter is None else options.tool_diameter
-    given = dict(tool_diameter=d, stepdown=options.stepdown, stock=options.stock,
-                 feed=options.feed, rpm=options.rpm, tolerance=options.tolerance)
-    return CuttingOptions(**{f: checked_argument(v, f, ranges[f])
-                             for f, v in given.items()})
+    given = dict(
+        tool_diameter=d,
+        stepdown=options.stepdown,
+        stock=options.stock,
+        feed=options.feed,
+        rpm=options.rpm,
+        tolerance=options.tolerance,
+    )
+    return CuttingOptions(**{f: checked_argument(v, f, ranges[f]) for f, v in given.items()})
 
 
-def validate(options: CuttingOptions, roller_radius: float,
-             groove_depth: float) -> CuttingOptions:
+def validate(options: CuttingOptions, roller_radius: float, groove_depth: float) -> CuttingOptions:
     """:func:`check_ranges`, then the stock against the groove depth.
 
     Args:
@@ -113,6 +124,5 @@ def validate(options: CuttingOptions, roller_radius: float,
         ArgumentError: Naming the option.
     """
     checked = check_ranges(options, roller_radius)
-    checked_argument(checked.stock, "stock",
-                     cutting_ranges(roller_radius, groove_depth)["stock"])
+    checked_argument(checked.stock, "stock", cutting_ranges(roller_radius, groove_depth)["stock"])
     return checked

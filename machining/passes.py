@@ -84,14 +84,16 @@ def _phi2_span(design: Design) -> tuple[float, float]:
     return groove_phi2_range(design, (-half, half))
 
 
-def _points(design: Design, phi1: FloatArray, start: int, z: Floats,
-            shift: float = 0.0) -> FloatArray:
+def _points(
+    design: Design, phi1: FloatArray, start: int, z: Floats, shift: float = 0.0
+) -> FloatArray:
     x, y = cutter_axis(design, design.i21 * phi1)
     return np.stack([x + shift, y, z, blank_angle_deg(phi1, start, design.z1)], axis=-1)
 
 
-def _passive_normals(design: Design, flank: str, z_range: tuple[float, float],
-                     n: int = 121) -> FloatArray:
+def _passive_normals(
+    design: Design, flank: str, z_range: tuple[float, float], n: int = 121
+) -> FloatArray:
     """Normals (k, 3) of a passive flank over its section, inside the blank (S1)."""
     env = design.envelope
     lo, hi = groove_phi2_range(design, z_range)
@@ -104,8 +106,7 @@ def _passive_normals(design: Design, flank: str, z_range: tuple[float, float],
 
 
 def _gap_crossing(design: Design, flank: str) -> float:
-    """Wheel angle (rad) at which ``flank``'s contact line (inside the blank) is centred on z = 0.
-    """
+    """Wheel angle (rad) at which ``flank``'s contact line (in the blank) is centred on z = 0."""
     env = design.envelope
     u = np.linspace(design.u_min, design.tip_radius, 81)
 
@@ -127,9 +128,12 @@ def _gap_crossing(design: Design, flank: str) -> float:
     phi2 = 0.5 * (lo + hi)
     spread = centre(phi2)[1]
     if spread > design.split_gap / 2:
-        raise DesignError(f"split_gap {design.split_gap:g} mm is too small to machine the "
-                          f"relief: a contact line spans {spread:.2f} mm axially (at most "
-                          f"half the gap)", "split_gap")
+        raise DesignError(
+            f"split_gap {design.split_gap:g} mm is too small to machine the "
+            f"relief: a contact line spans {spread:.2f} mm axially (at most "
+            f"half the gap)",
+            "split_gap",
+        )
     return phi2
 
 
@@ -153,9 +157,17 @@ def relief_passes(design: Design, tolerance: float, tool: int) -> list[Pass]:
         else:
             lo = cross
         phi1 = path_nodes(design, lo / design.i21, hi / design.i21, tolerance)
-        out.append(Pass(PassKind.RELIEF, tool, 0, phi1,
-                        _points(design, phi1, 0, groove_floor(design, design.i21 * phi1), shift),
-                        float(groove_floor(design, 0.0)[0]), shift))
+        out.append(
+            Pass(
+                PassKind.RELIEF,
+                tool,
+                0,
+                phi1,
+                _points(design, phi1, 0, groove_floor(design, design.i21 * phi1), shift),
+                float(groove_floor(design, 0.0)[0]),
+                shift,
+            )
+        )
     return out
 
 
@@ -169,8 +181,9 @@ def plan_passes(design: Design, options: CuttingOptions) -> list[Pass]:
     lo, hi = _phi2_span(design)
     phi1 = path_nodes(design, lo / design.i21, hi / design.i21, options.tolerance)
     floor = groove_floor(design, design.i21 * phi1)
-    same_tool = math.isclose(cast(float, options.tool_diameter), 2 * design.R, rel_tol=0,
-                             abs_tol=1e-9)
+    same_tool = math.isclose(
+        cast(float, options.tool_diameter), 2 * design.R, rel_tol=0, abs_tol=1e-9
+    )
     finish_tool = 1 if same_tool else 2
     bottom = float(floor.min()) + options.stock
     # equal levels of at most `stepdown` from the blank's surface down to floor + stock
@@ -181,14 +194,24 @@ def plan_passes(design: Design, options: CuttingOptions) -> list[Pass]:
     for start in range(design.z1):
         for level in levels:
             zz = np.maximum(level, floor + options.stock)
-            passes.append(Pass(PassKind.ROUGHING, 1, start, phi1, _points(design, phi1, start, zz),
-                               level))
+            passes.append(
+                Pass(PassKind.ROUGHING, 1, start, phi1, _points(design, phi1, start, zz), level)
+            )
     for start in range(design.z1):
-        passes.append(Pass(PassKind.FINISHING, finish_tool, start, phi1,
-                           _points(design, phi1, start, floor), float(floor.min())))
+        passes.append(
+            Pass(
+                PassKind.FINISHING,
+                finish_tool,
+                start,
+                phi1,
+                _points(design, phi1, start, floor),
+                float(floor.min()),
+            )
+        )
         for rp in relief:
             pts = rp.points.copy()
             pts[:, 3] = blank_angle_deg(rp.phi1, start, design.z1)
-            passes.append(Pass(PassKind.RELIEF, finish_tool, start, rp.phi1, pts, rp.level,
-                               rp.shift))
+            passes.append(
+                Pass(PassKind.RELIEF, finish_tool, start, rp.phi1, pts, rp.level, rp.shift)
+            )
     return passes

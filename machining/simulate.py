@@ -32,14 +32,15 @@ from numpy.typing import ArrayLike
 from ..geometry.arrays import BoolArray, FloatArray
 from .frames import worm_to_machine
 
-SUB_DEG = 1.0    # deg of A between samples of a segment
-SUB_MM = 0.25    # mm of X, Y, Z travel between samples of a segment
-_GOLDEN = 40     # golden-section iterations (the bracket shrinks by 0.618 each)
-_CHUNK = 128     # points per vectorised block
+SUB_DEG = 1.0  # deg of A between samples of a segment
+SUB_MM = 0.25  # mm of X, Y, Z travel between samples of a segment
+_GOLDEN = 40  # golden-section iterations (the bracket shrinks by 0.618 each)
+_CHUNK = 128  # points per vectorised block
 
 
-def _entry(p: FloatArray, m: FloatArray, state: FloatArray, radius: FloatArray,
-           window: float) -> FloatArray:
+def _entry(
+    p: FloatArray, m: FloatArray, state: FloatArray, radius: FloatArray, window: float
+) -> FloatArray:
     """Entry ``s`` of the line ``p + s m`` into the cutter (inf where it stays clear).
 
     ``p``, ``m`` (..., 3) in S1 and ``state`` (..., 4), ``radius`` (...) broadcast together.
@@ -49,7 +50,7 @@ def _entry(p: FloatArray, m: FloatArray, state: FloatArray, radius: FloatArray,
     dx, dy = q[..., 0] - state[..., 0], q[..., 1] - state[..., 1]
     a = w[..., 0] ** 2 + w[..., 1] ** 2
     b = dx * w[..., 0] + dy * w[..., 1]
-    c = dx * dx + dy * dy - radius ** 2
+    c = dx * dx + dy * dy - radius**2
     disc = b * b - a * c
     with np.errstate(divide="ignore", invalid="ignore"):
         root = np.sqrt(np.maximum(disc, 0.0))
@@ -58,15 +59,18 @@ def _entry(p: FloatArray, m: FloatArray, state: FloatArray, radius: FloatArray,
         miss = (a > 1e-12) & (disc < 0)
         wz = w[..., 2]
         t = (state[..., 2] - q[..., 2]) / wz
-        lo = np.maximum(lo, np.where(wz > 0, t, np.where((wz == 0) & (q[..., 2] < state[..., 2]),
-                                                         np.inf, -np.inf)))
+        lo = np.maximum(
+            lo,
+            np.where(wz > 0, t, np.where((wz == 0) & (q[..., 2] < state[..., 2]), np.inf, -np.inf)),
+        )
         hi = np.minimum(hi, np.where(wz < 0, t, np.inf))
     ok = ~miss & (lo <= hi) & (hi > 0) & (lo <= window)
     return np.where(ok, lo, np.inf)
 
 
-def sample_motion(positions: FloatArray,
-                  radii: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+def sample_motion(
+    positions: FloatArray, radii: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Sampled states of a piecewise linear motion.
 
     Args:
@@ -77,8 +81,9 @@ def sample_motion(positions: FloatArray,
         ``(T, states, radius)``: motion parameter (k,), states (k, 4), radius (k,).
     """
     d = np.diff(positions, axis=0)
-    k = np.maximum(1, np.ceil(np.maximum(np.abs(d[:, 3]) / SUB_DEG,
-                                         np.linalg.norm(d[:, :3], axis=1) / SUB_MM))).astype(int)
+    k = np.maximum(
+        1, np.ceil(np.maximum(np.abs(d[:, 3]) / SUB_DEG, np.linalg.norm(d[:, :3], axis=1) / SUB_MM))
+    ).astype(int)
     # strictly increasing T: each segment's samples without its end, then the last position
     seg = np.concatenate([np.repeat(np.arange(len(d)), k), [len(d) - 1]])
     frac = np.concatenate([np.arange(n) / n for n in k] + [[1.0]])
@@ -92,8 +97,13 @@ def _state_at(T: FloatArray, positions: FloatArray) -> FloatArray:
     return positions[i] + f[..., None] * (positions[i + 1] - positions[i])
 
 
-def machined_offsets(points: ArrayLike, directions: ArrayLike, positions: ArrayLike,
-                     radii: ArrayLike, window: float = 0.5) -> FloatArray:
+def machined_offsets(
+    points: ArrayLike,
+    directions: ArrayLike,
+    positions: ArrayLike,
+    radii: ArrayLike,
+    window: float = 0.5,
+) -> FloatArray:
     """Where the motion leaves the surface along each point's line, ``s_b`` (mm, see above).
 
     Args:
@@ -115,12 +125,15 @@ def machined_offsets(points: ArrayLike, directions: ArrayLike, positions: ArrayL
     order = np.argsort(points[:, 2])
     reach = rad.max() + window
     for c0 in range(0, len(points), _CHUNK):
-        idx = order[c0:c0 + _CHUNK]
+        idx = order[c0 : c0 + _CHUNK]
         p, m = points[idx], directions[idx]
         z0, z1 = p[:, 2].min(), p[:, 2].max()
         rho = np.hypot(p[:, 0], p[:, 1]).max()
-        near = ((states[:, 0] >= z0 - reach) & (states[:, 0] <= z1 + reach)
-                & (states[:, 2] <= rho + window))
+        near = (
+            (states[:, 0] >= z0 - reach)
+            & (states[:, 0] <= z1 + reach)
+            & (states[:, 2] <= rho + window)
+        )
         if not near.any():
             continue
         sel = np.flatnonzero(near)
@@ -141,8 +154,15 @@ def machined_offsets(points: ArrayLike, directions: ArrayLike, positions: ArrayL
     return out
 
 
-def _golden(p: FloatArray, m: FloatArray, lo: FloatArray, hi: FloatArray,
-            positions: FloatArray, radii: FloatArray, window: float) -> FloatArray:
+def _golden(
+    p: FloatArray,
+    m: FloatArray,
+    lo: FloatArray,
+    hi: FloatArray,
+    positions: FloatArray,
+    radii: FloatArray,
+    window: float,
+) -> FloatArray:
     """Smallest entry over ``T`` in ``[lo, hi]`` per point (golden-section search)."""
     ratio = (math.sqrt(5) - 1) / 2
 
@@ -166,10 +186,14 @@ def _golden(p: FloatArray, m: FloatArray, lo: FloatArray, hi: FloatArray,
 EDGE_COS = math.cos(math.radians(20.0))  # vertex on an edge: incident faces turn more than this
 
 
-def machined_mesh(vertices: ArrayLike, faces: ArrayLike, positions: ArrayLike, radii: ArrayLike,
-                  window: float = 0.05,
-                  in_blank: Callable[[FloatArray], BoolArray] | None = None
-                  ) -> tuple[FloatArray, FloatArray]:
+def machined_mesh(
+    vertices: ArrayLike,
+    faces: ArrayLike,
+    positions: ArrayLike,
+    radii: ArrayLike,
+    window: float = 0.05,
+    in_blank: Callable[[FloatArray], BoolArray] | None = None,
+) -> tuple[FloatArray, FloatArray]:
     """The worm a program leaves, as a triangle mesh: each vertex of a mesh of the intended
     worm moved along its normal onto the machined surface.
 

@@ -22,11 +22,11 @@ from .interpolation import floor_error, sagitta, sampled_flank_error
 from .options import CuttingOptions, validate
 from .passes import SAFE_HEIGHT, Pass, PassKind, groove_depth, plan_passes
 
-RAPID_MM_PER_MIN = 5000.0    # assumed rapid rate of X, Y, Z for the cycle-time estimate
-RAPID_DEG_PER_MIN = 3600.0   # assumed rapid rate of the A axis (10 rpm)
-TOOL_CHANGE_MIN = 0.5        # assumed time of one tool change
-APPROACH = 1.0               # mm: rapid down to this above the pass's first point, then feed
-_LENGTH_SAMPLES = 8          # sub-points per segment for the feed path length
+RAPID_MM_PER_MIN = 5000.0  # assumed rapid rate of X, Y, Z for the cycle-time estimate
+RAPID_DEG_PER_MIN = 3600.0  # assumed rapid rate of the A axis (10 rpm)
+TOOL_CHANGE_MIN = 0.5  # assumed time of one tool change
+APPROACH = 1.0  # mm: rapid down to this above the pass's first point, then feed
+_LENGTH_SAMPLES = 8  # sub-points per segment for the feed path length
 
 
 Position = tuple[float, float, float, float]
@@ -101,12 +101,24 @@ class Toolpath:
         for p in self.passes:
             if p.tool != tool:
                 tool = p.tool
-                out.append(Move(MoveKind.TOOL, None, TOOL_CHANGE_MIN, p.tool,
-                                f"tool {p.tool}: flat end mill D{self.tools[p.tool]:g}"))
+                out.append(
+                    Move(
+                        MoveKind.TOOL,
+                        None,
+                        TOOL_CHANGE_MIN,
+                        p.tool,
+                        f"tool {p.tool}: flat end mill D{self.tools[p.tool]:g}",
+                    )
+                )
             x, y, z, a = map(float, p.points[0])
-            note = f"{p.kind} pass, start {p.start + 1}, " + {
-                PassKind.ROUGHING: f"level Z{p.level:.3f}", PassKind.FINISHING: "groove floor",
-                PassKind.RELIEF: f"axial shift {p.shift:+.4f} mm"}[p.kind]
+            note = (
+                f"{p.kind} pass, start {p.start + 1}, "
+                + {
+                    PassKind.ROUGHING: f"level Z{p.level:.3f}",
+                    PassKind.FINISHING: "groove floor",
+                    PassKind.RELIEF: f"axial shift {p.shift:+.4f} mm",
+                }[p.kind]
+            )
             out.append(_rapid(pos, (x, y, self.safe_z, a), p.tool, note))
             out.append(_rapid(out[-1].position, (x, y, z + APPROACH, a), p.tool))
             out.append(Move(MoveKind.FEED, (x, y, z, a), APPROACH / feed, p.tool))
@@ -130,8 +142,13 @@ def _rapid(start: Position | None, end: Position, tool: int, note: str = "") -> 
         return Move(MoveKind.RAPID, end, 0.0, tool, note)
     d = np.abs(np.subtract(end, start))
     x, y, z, a = map(float, end)
-    return Move(MoveKind.RAPID, (x, y, z, a),
-                float(max(d[:3].max() / RAPID_MM_PER_MIN, d[3] / RAPID_DEG_PER_MIN)), tool, note)
+    return Move(
+        MoveKind.RAPID,
+        (x, y, z, a),
+        float(max(d[:3].max() / RAPID_MM_PER_MIN, d[3] / RAPID_DEG_PER_MIN)),
+        tool,
+        note,
+    )
 
 
 def _segment_minutes(points: FloatArray, feed: float) -> FloatArray:
@@ -173,9 +190,11 @@ def plan(design: Design, options: CuttingOptions = _DEFAULT_OPTIONS) -> Toolpath
             gap too small for the relief passes).
     """
     if design.params.print_clearance:
-        raise DesignError(f"print_clearance {design.params.print_clearance:g} mm is for printed "
-                          "worms; the generating method cuts the exact flank (set it to 0)",
-                          "print_clearance")
+        raise DesignError(
+            f"print_clearance {design.params.print_clearance:g} mm is for printed "
+            "worms; the generating method cuts the exact flank (set it to 0)",
+            "print_clearance",
+        )
     options = validate(options, design.R, groove_depth(design))
     passes = tuple(plan_passes(design, options))
     tools = {1: cast(float, options.tool_diameter)}
@@ -183,7 +202,14 @@ def plan(design: Design, options: CuttingOptions = _DEFAULT_OPTIONS) -> Toolpath
         tools[2] = 2 * design.R
     finishing = next(p for p in passes if p.kind == PassKind.FINISHING)
     step = float(np.diff(finishing.phi1).max())
-    return Toolpath(design, options, passes, tools, design.tip_radius + SAFE_HEIGHT, step,
-                    sagitta(design, step), sampled_flank_error(design, finishing.phi1),
-                    max(floor_error(design, p.phi1) for p in passes
-                        if p.kind != PassKind.ROUGHING))
+    return Toolpath(
+        design,
+        options,
+        passes,
+        tools,
+        design.tip_radius + SAFE_HEIGHT,
+        step,
+        sagitta(design, step),
+        sampled_flank_error(design, finishing.phi1),
+        max(floor_error(design, p.phi1) for p in passes if p.kind != PassKind.ROUGHING),
+    )

@@ -20,8 +20,9 @@ import os
 import pickle
 import sys
 import traceback
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any
 
 
 @dataclass
@@ -57,8 +58,7 @@ class Forked:
         _, status = os.waitpid(self.pid, 0)
         self.pid = None
         if not data:
-            raise RuntimeError(f"the file writer process ended with status {status} "
-                               "and no result")
+            raise RuntimeError(f"the file writer process ended with status {status} and no result")
         ok, value = pickle.loads(data)
         if ok:
             self.result = value

@@ -9,9 +9,10 @@ its reason). Definitions of the quantities: :mod:`rollerworm.geometry.performanc
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from ..export.csv_file import write_csv
 from ..export.folder import ensure_writable_dir
@@ -24,15 +25,34 @@ from ..geometry.study import StudyResult, run_study
 from ..geometry.wheel import roller_number
 
 ANALYSIS_COLUMNS = (
-    "pair", "phi1_deg", "phi2_deg", "u_mm", "theta_deg", "flank",
-    "induced_curvature_per_mm", "lubrication_angle_deg", "entrainment_velocity_mm_s",
-    "sliding_velocity_mm_s", "pair_label", "roller", "roller_spin_rad_s",
-    "x1_mm", "y1_mm", "z1_mm",
+    "pair",
+    "phi1_deg",
+    "phi2_deg",
+    "u_mm",
+    "theta_deg",
+    "flank",
+    "induced_curvature_per_mm",
+    "lubrication_angle_deg",
+    "entrainment_velocity_mm_s",
+    "sliding_velocity_mm_s",
+    "pair_label",
+    "roller",
+    "roller_spin_rad_s",
+    "x1_mm",
+    "y1_mm",
+    "z1_mm",
 )
 
 
 SWEEP_COLUMNS = (
-    "param", "value", "feasible", "reason", "n_pairs", "pair", "pair_label", "flank",
+    "param",
+    "value",
+    "feasible",
+    "reason",
+    "n_pairs",
+    "pair",
+    "pair_label",
+    "flank",
     "phi2_deg",
     *(f"mean_{q}_{UNITS[q].replace('1/mm', 'per_mm').replace('/', '_')}" for q in QUANTITIES),
 )
@@ -47,26 +67,54 @@ def analysis_rows(analysis: MeshAnalysis, design: Design):
     for line in analysis.lines:
         label = pair_label(line.pair, analysis.n_pairs)
         for k in range(line.u.size):
-            yield (line.pair, math.degrees(line.phi1), math.degrees(line.phi2),
-                   float(line.u[k]), math.degrees(float(line.theta[k])), line.flank,
-                   float(line.values["induced_curvature"][k]),
-                   float(line.values["lubrication_angle"][k]),
-                   float(line.values["entrainment_velocity"][k]),
-                   float(line.values["sliding_velocity"][k]),
-                   label, roller_number(design, line.roller), line.spin,
-                   *map(float, line.points[k]))
+            yield (
+                line.pair,
+                math.degrees(line.phi1),
+                math.degrees(line.phi2),
+                float(line.u[k]),
+                math.degrees(float(line.theta[k])),
+                line.flank,
+                float(line.values["induced_curvature"][k]),
+                float(line.values["lubrication_angle"][k]),
+                float(line.values["entrainment_velocity"][k]),
+                float(line.values["sliding_velocity"][k]),
+                label,
+                roller_number(design, line.roller),
+                line.spin,
+                *map(float, line.points[k]),
+            )
 
 
 def study_rows(result: StudyResult):
     """Rows of ``sweep.csv`` in the order of :data:`SWEEP_COLUMNS`."""
     for point in result.points:
         if not point.feasible:
-            yield (result.param, point.value, "false", point.reason, 0, None, None, None,
-                   None, *(None for _ in QUANTITIES))
+            yield (
+                result.param,
+                point.value,
+                "false",
+                point.reason,
+                0,
+                None,
+                None,
+                None,
+                None,
+                *(None for _ in QUANTITIES),
+            )
             continue
         for pm in point.pairs:
-            yield (result.param, point.value, "true", "", point.n_pairs, pm.pair, pm.label,
-                   pm.flank, math.degrees(pm.phi2), *(pm.means[q] for q in QUANTITIES))
+            yield (
+                result.param,
+                point.value,
+                "true",
+                "",
+                point.n_pairs,
+                pm.pair,
+                pm.label,
+                pm.flank,
+                math.degrees(pm.phi2),
+                *(pm.means[q] for q in QUANTITIES),
+            )
 
 
 def write_analysis(out: str | Path, design: Design, analysis: MeshAnalysis) -> list[Path]:
@@ -142,9 +190,15 @@ class SweepRun:
     paths: tuple[Path, ...]
 
 
-def run_sweep(params: DriveParams, param: str, values: tuple[float | int, ...], phi1: float,
-              roller_spin: str, out: str | Path,
-              progress: Callable[[], Any] | None = None) -> SweepRun:
+def run_sweep(
+    params: DriveParams,
+    param: str,
+    values: tuple[float | int, ...],
+    phi1: float,
+    roller_spin: str,
+    out: str | Path,
+    progress: Callable[[], Any] | None = None,
+) -> SweepRun:
     """Study the meshing quantities over ``values`` of the design key ``param`` at worm angle
     ``phi1`` (rad); write ``sweep.csv`` and ``sweep.png`` into ``out``."""
     result = run_study(params, param, values, phi1, roller_spin, progress=progress)

@@ -32,10 +32,10 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from functools import partial
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -66,17 +66,27 @@ def build_steps(formats) -> list[str]:
 
 def build_files(formats) -> list[str]:
     """Names of the files :func:`write_build` writes for ``formats``, in writing order."""
-    per_format = {"step": ["worm.step", "wheel.step", "assembly.step"],
-                  "stl": ["worm.stl", "wheel.stl", "roller.stl", "pin.stl"],
-                  "3mf": ["worm.3mf", "wheel.3mf", "assembly.3mf"],
-                  "glb": ["assembly.glb"]}
-    return (["preview.png"] + [n for f, group in per_format.items() if f in formats for n in group]
-            + ["report.json"])
+    per_format = {
+        "step": ["worm.step", "wheel.step", "assembly.step"],
+        "stl": ["worm.stl", "wheel.stl", "roller.stl", "pin.stl"],
+        "3mf": ["worm.3mf", "wheel.3mf", "assembly.3mf"],
+        "glb": ["assembly.glb"],
+    }
+    return (
+        ["preview.png"]
+        + [n for f, group in per_format.items() if f in formats for n in group]
+        + ["report.json"]
+    )
 
 
-def write_build(params: DriveParams, out: str | Path, phi1_deg: float = 0.0,
-                stl_tolerance: float = 0.01, formats=DEFAULT_FORMATS,
-                progress: Callable[[str], None] | None = None) -> dict:
+def write_build(
+    params: DriveParams,
+    out: str | Path,
+    phi1_deg: float = 0.0,
+    stl_tolerance: float = 0.01,
+    formats=DEFAULT_FORMATS,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
     """Build the solids and write every file of a build; returns the report.
 
     The design is resolved and the solids built before ``out`` is created, so a design the
@@ -117,14 +127,16 @@ def write_build(params: DriveParams, out: str | Path, phi1_deg: float = 0.0,
     try:
         model = build(design, phi1_deg)
         done("worm_and_wheel")
-        return _write(model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done,
-                      progress)
+        return _write(
+            model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
+        )
     finally:
         summary.discard()  # reaps the child when the build failed before it was needed
 
 
-def _write(model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done,
-           progress) -> dict:
+def _write(
+    model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
+) -> dict:
     """Every file of :func:`write_build` once the solids exist; returns the report."""
     design = model.design
     # created only once the solids exist: a design the CAD refuses leaves no folder
@@ -166,8 +178,9 @@ def _checks(design, model, phi1_deg: float, stl_tolerance: float, formats):
 
     worm, parts = model.worm_solid.shape, model.wheel_parts
     meshes = bool(set(formats) & MESH_FORMATS)
-    audit = audit_worm(design, worm, flank_points=DEVIATION_POINTS,
-                       stl_tolerance=stl_tolerance if meshes else None)
+    audit = audit_worm(
+        design, worm, flank_points=DEVIATION_POINTS, stl_tolerance=stl_tolerance if meshes else None
+    )
     return audit, {
         "worm_volume_mm3": audit.volume_mm3,
         "worm_face_count": audit.face_count,
@@ -209,8 +222,9 @@ def _write_preview_and_step(out: Path, model, formats) -> dict[str, float]:
     return seconds
 
 
-def _write_meshes(out: Path, model, audit, tolerance: float, formats, figures: dict,
-                  done: Callable[[str], None]) -> None:
+def _write_meshes(
+    out: Path, model, audit, tolerance: float, formats, figures: dict, done: Callable[[str], None]
+) -> None:
     """Write the STL, 3MF and GLB files of ``formats`` (see :func:`build_files`); the STL
     figures go into ``figures``."""
     if not set(formats) & MESH_FORMATS:
@@ -225,15 +239,24 @@ def _write_meshes(out: Path, model, audit, tolerance: float, formats, figures: d
         figures["worm_stl_volume_mm3"] = audit.stl_volume_mm3
         # each printable part once, on the build plate (rules: rollerworm.pipelines.print_layout)
         disk, roller, pin = wheel_meshes[0], wheel_meshes[1], wheel_meshes[1 + len(parts.rollers)]
-        for name, mesh in (("worm.stl", worm_mesh), ("wheel.stl", disk), ("roller.stl", roller),
-                           ("pin.stl", pin)):
+        for name, mesh in (
+            ("worm.stl", worm_mesh),
+            ("wheel.stl", disk),
+            ("roller.stl", roller),
+            ("pin.stl", pin),
+        ):
             write_stl(out / name, on_plate(mesh.vertices), mesh.triangles)
-        figures["print_parts"] = {"worm.stl": 1, "wheel.stl": 1,
-                                  "roller.stl": len(parts.rollers), "pin.stl": len(parts.pins)}
+        figures["print_parts"] = {
+            "worm.stl": 1,
+            "wheel.stl": 1,
+            "roller.stl": len(parts.rollers),
+            "pin.stl": len(parts.pins),
+        }
         done("stl")
     at = model.placements
-    placed = ([replace(worm_mesh, placement=at["worm"])]
-              + [replace(m, placement=at["wheel"]) for m in wheel_meshes])
+    placed = [replace(worm_mesh, placement=at["worm"])] + [
+        replace(m, placement=at["wheel"]) for m in wheel_meshes
+    ]
     if "3mf" in formats:
         write_3mf(out / "worm.3mf", [worm_mesh])
         write_3mf(out / "wheel.3mf", wheel_meshes)

@@ -23,8 +23,9 @@ if TYPE_CHECKING:
     from ..checker.worm_mesh import WormMesh
 
 
-def design_and_worm(params: DriveParams, worm_file: str | Path | None,
-                    tolerance: float) -> tuple[DriveParams | Design, WormMesh | None]:
+def design_and_worm(
+    params: DriveParams, worm_file: str | Path | None, tolerance: float
+) -> tuple[DriveParams | Design, WormMesh | None]:
     """The design and the worm mesh of a check.
 
     Args:
@@ -52,11 +53,18 @@ def design_and_worm(params: DriveParams, worm_file: str | Path | None,
     return job.join(), mesh
 
 
-def run_check(params: DriveParams, worm_file: str | Path | None = None, steps: int = 360,
-              tolerance: float = 0.01, max_backlash_arcsec: float | None = None,
-              phase_error_arcsec: float = 0.0, errors: AssemblyErrors | None = None,
-              prefilter: bool = True, progress: bool = False,
-              processes: int | None = None) -> CheckResult:
+def run_check(
+    params: DriveParams,
+    worm_file: str | Path | None = None,
+    steps: int = 360,
+    tolerance: float = 0.01,
+    max_backlash_arcsec: float | None = None,
+    phase_error_arcsec: float = 0.0,
+    errors: AssemblyErrors | None = None,
+    prefilter: bool = True,
+    progress: bool = False,
+    processes: int | None = None,
+) -> CheckResult:
     """The mesh-cycle check of a worm (a file, or built from the design) against its wheel.
 
     Arguments as :func:`rollerworm.checker.cycle.check`, with ``worm_file`` for its worm.
@@ -70,7 +78,15 @@ def run_check(params: DriveParams, worm_file: str | Path | None = None, steps: i
 
     check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
     design, worm = design_and_worm(params, worm_file, tolerance)
-    return check(design, worm=worm, steps=steps, tolerance=tolerance,
-                 max_backlash_arcsec=max_backlash_arcsec,
-                 phase_error_arcsec=phase_error_arcsec, progress=progress,
-                 prefilter=prefilter, errors=errors, processes=processes)
+    return check(
+        design,
+        worm=worm,
+        steps=steps,
+        tolerance=tolerance,
+        max_backlash_arcsec=max_backlash_arcsec,
+        phase_error_arcsec=phase_error_arcsec,
+        progress=progress,
+        prefilter=prefilter,
+        errors=errors,
+        processes=processes,
+    )

@@ -13,9 +13,10 @@ import json
 import os
 import sys
 import time
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any
 
 from ..exploration.executor import Executor
 from ..exploration.objectives import Goal
@@ -39,19 +40,27 @@ def trials_columns(keys: Sequence[str], goals: Sequence[Goal]) -> tuple[str, ...
     return ("number", "state", *keys, *(g.name for g in goals), "reason", "seconds")
 
 
-def write_trials(path: str | Path, keys: Sequence[str], goals: Sequence[Goal],
-                 results: Iterable[TrialResult]) -> Path:
+def write_trials(
+    path: str | Path, keys: Sequence[str], goals: Sequence[Goal], results: Iterable[TrialResult]
+) -> Path:
     """Write ``trials.csv``: one row per trial, by number (empty objective cells unless
     complete).
 
     Returns:
         The path written.
     """
+
     def rows():
         for r in sorted(results, key=lambda r: r.number):
             values = r.values or (None,) * len(goals)
-            yield (r.number, r.state, *(r.params.get(k) for k in keys), *values, r.reason,
-                   r.seconds)
+            yield (
+                r.number,
+                r.state,
+                *(r.params.get(k) for k in keys),
+                *values,
+                r.reason,
+                r.seconds,
+            )
 
     write_csv(path, trials_columns(keys, goals), rows())
     return Path(path)
@@ -80,9 +89,13 @@ def best_name(rank: int, number: int) -> str:
     return f"{rank:02d}-trial-{number:04d}.toml"
 
 
-def write_best(folder: str | Path, config_values: dict[str, Any],
-               ranked: Sequence[TrialResult], goals: Sequence[Goal],
-               source: str = "") -> list[Path]:
+def write_best(
+    folder: str | Path,
+    config_values: dict[str, Any],
+    ranked: Sequence[TrialResult],
+    goals: Sequence[Goal],
+    source: str = "",
+) -> list[Path]:
     """Write the ranked Pareto front as ready-to-build design files ``best/NN-trial-NNNN.toml``.
 
     Each file holds the keys CONFIG sets and the trial's searched values; design files of an
@@ -103,10 +116,11 @@ def write_best(folder: str | Path, config_values: dict[str, Any],
     paths = []
     for rank, r in enumerate(ranked, start=1):
         path = folder / best_name(rank, r.number)
-        comments = [f"rollerworm explore: rank {rank} of {len(ranked)} on the Pareto front, "
-                    f"trial {r.number}{f' (from {source})' if source else ''}"]
-        comments += [f"{g.name} = {v:.6g} ({g.direction})"
-                     for g, v in zip(goals, r.values or ())]
+        comments = [
+            f"rollerworm explore: rank {rank} of {len(ranked)} on the Pareto front, "
+            f"trial {r.number}{f' (from {source})' if source else ''}"
+        ]
+        comments += [f"{g.name} = {v:.6g} ({g.direction})" for g, v in zip(goals, r.values or ())]
         write_text(path, design_toml({**config_values, **r.params}, comments))
         paths.append(path)
     for stale in set(folder.glob("*-trial-*.toml")) - set(paths):
@@ -114,10 +128,17 @@ def write_best(folder: str | Path, config_values: dict[str, Any],
     return paths
 
 
-def write_exploration(out: str | Path, keys: Sequence[str], goals: Sequence[Goal],
-                      results: Sequence[TrialResult], ranked: Sequence[TrialResult],
-                      best: Sequence[TrialResult], config_values: dict[str, Any],
-                      summary: dict[str, Any], source: str = "") -> list[Path]:
+def write_exploration(
+    out: str | Path,
+    keys: Sequence[str],
+    goals: Sequence[Goal],
+    results: Sequence[TrialResult],
+    ranked: Sequence[TrialResult],
+    best: Sequence[TrialResult],
+    config_values: dict[str, Any],
+    summary: dict[str, Any],
+    source: str = "",
+) -> list[Path]:
     """Write every file of a finished exploration into ``out``.
 
     Args:
@@ -173,27 +194,67 @@ def _counts(results) -> dict:
     return {s: sum(r.state == s for r in results) for s in (COMPLETE, INFEASIBLE, FAILED)}
 
 
-def _summary(spec: SearchSpec, requested: int, results, ranked, verified, executor_info: dict,
-             status: str, started: float, source: str) -> dict:
+def _summary(
+    spec: SearchSpec,
+    requested: int,
+    results,
+    ranked,
+    verified,
+    executor_info: dict,
+    status: str,
+    started: float,
+    source: str,
+) -> dict:
     names = [g.name for g in spec.goals]
-    front = [dict(rank=rank, number=r.number, params=r.params, values=dict(zip(names, r.values)),
-                  file=f"best/{best_name(rank, r.number)}")
-             for rank, r in enumerate(ranked, start=1)]
+    front = [
+        dict(
+            rank=rank,
+            number=r.number,
+            params=r.params,
+            values=dict(zip(names, r.values)),
+            file=f"best/{best_name(rank, r.number)}",
+        )
+        for rank, r in enumerate(ranked, start=1)
+    ]
     return dict(
-        status=status, **executor_info, config=source, space=spec.space.describe(),
-        objectives=[g.text for g in spec.goals], seed=spec.seed, batch=spec.batch,
-        settings=spec.identity()["settings"], trials_requested=requested,
+        status=status,
+        **executor_info,
+        config=source,
+        space=spec.space.describe(),
+        objectives=[g.text for g in spec.goals],
+        seed=spec.seed,
+        batch=spec.batch,
+        settings=spec.identity()["settings"],
+        trials_requested=requested,
         trials=dict(finished=len(results), **_counts(results)),
         pareto_front=front,
-        verified=[dict(rank=v.rank, number=v.number, passed=v.passed,
-                       failures=list(v.failures), check=v.check, audit=v.audit,
-                       seconds=v.seconds) for v in verified],
-        study=STORAGE_FILE, seconds=round(time.perf_counter() - started, 2))
+        verified=[
+            dict(
+                rank=v.rank,
+                number=v.number,
+                passed=v.passed,
+                failures=list(v.failures),
+                check=v.check,
+                audit=v.audit,
+                seconds=v.seconds,
+            )
+            for v in verified
+        ],
+        study=STORAGE_FILE,
+        seconds=round(time.perf_counter() - started, 2),
+    )
 
 
-def explore(spec: SearchSpec, trials: int, out: str | Path, scheduler: str | None = None,
-            workers: int | None = None, verify: int = 0, quiet: bool = False,
-            source: str = "") -> Exploration:
+def explore(
+    spec: SearchSpec,
+    trials: int,
+    out: str | Path,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    verify: int = 0,
+    quiet: bool = False,
+    source: str = "",
+) -> Exploration:
     """Run (or resume) an exploration and write its files into ``out``.
 
     Args:
@@ -215,12 +276,12 @@ def explore(spec: SearchSpec, trials: int, out: str | Path, scheduler: str | Non
     config_values = {k: getattr(spec.base, k) for k in spec.base.explicit_keys}
     show = _show_progress(quiet)
     with Executor(scheduler, workers) as executor:
-        info = dict(scheduler=executor.address, dashboard=executor.dashboard,
-                    workers=executor.workers)
+        info = dict(
+            scheduler=executor.address, dashboard=executor.dashboard, workers=executor.workers
+        )
 
         def snapshot(results, ranked=(), verified=(), status="running"):
-            return _summary(spec, trials, results, ranked, verified, info, status, started,
-                            source)
+            return _summary(spec, trials, results, ranked, verified, info, status, started, source)
 
         write_json(out / SUMMARY_NAME, snapshot([]))
         bar = None
@@ -234,8 +295,9 @@ def explore(spec: SearchSpec, trials: int, out: str | Path, scheduler: str | Non
             tally[r.state] += 1
             if bar is not None:
                 bar.update()
-                bar.set_postfix(done=tally[COMPLETE], infeasible=tally[INFEASIBLE],
-                                failed=tally[FAILED])
+                bar.set_postfix(
+                    done=tally[COMPLETE], infeasible=tally[INFEASIBLE], failed=tally[FAILED]
+                )
 
         latest: list[TrialResult] = []
 
@@ -259,16 +321,19 @@ def explore(spec: SearchSpec, trials: int, out: str | Path, scheduler: str | Non
             if show:
                 from tqdm import tqdm
 
-                vbar = tqdm(total=min(verify, len(ranked)), desc="verify", unit="design",
-                            file=sys.stderr)
+                vbar = tqdm(
+                    total=min(verify, len(ranked)), desc="verify", unit="design", file=sys.stderr
+                )
             try:
-                verified = verify_best(executor, spec.base, ranked, verify,
-                                       progress=vbar.update if vbar else None)
+                verified = verify_best(
+                    executor, spec.base, ranked, verify, progress=vbar.update if vbar else None
+                )
             finally:
                 if vbar is not None:
                     vbar.close()
     best = [next(r for r in ranked if r.number == v.number) for v in verified] or ranked[:3]
     summary = snapshot(results, ranked, verified, "finished")
-    paths = write_exploration(out, keys, spec.goals, results, ranked, best, config_values,
-                              summary, source)
+    paths = write_exploration(
+        out, keys, spec.goals, results, ranked, best, config_values, summary, source
+    )
     return Exploration(tuple(results), tuple(ranked), tuple(verified), tuple(paths), summary)

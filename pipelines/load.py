@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -24,17 +25,28 @@ from ..export.csv_file import write_csv
 from ..export.folder import ensure_writable_dir
 from ..export.json_file import write_json
 from ..export.png import write_png
+from ..geometry.choices import RollerSpin
 from ..geometry.design import Design
 from ..geometry.params import DriveParams
 from ..geometry.performance import pair_label
 from ..geometry.rules import resolve
 from ..geometry.wheel import roller_number
 from ..load.analysis import LoadResult, load_analysis
-from ..geometry.choices import RollerSpin
 
-LOAD_COLUMNS = ("pair", "phi1_deg", "phi2_deg", "u_mm", "flank", "line_load_N_per_mm",
-                "hertz_pressure_MPa", "half_width_mm", "film_thickness_um", "film_parameter",
-                "sliding_velocity_mm_s", "roller")
+LOAD_COLUMNS = (
+    "pair",
+    "phi1_deg",
+    "phi2_deg",
+    "u_mm",
+    "flank",
+    "line_load_N_per_mm",
+    "hertz_pressure_MPa",
+    "half_width_mm",
+    "film_thickness_um",
+    "film_parameter",
+    "sliding_velocity_mm_s",
+    "roller",
+)
 
 
 def load_rows(design: Design, result: LoadResult):
@@ -48,12 +60,20 @@ def load_rows(design: Design, result: LoadResult):
             speed = np.linalg.norm(line.sliding, axis=-1) * result.omega1
             for i in range(line.u.size):
                 loaded = q[i] > 0
-                yield (line.pair, math.degrees(st.phi1), math.degrees(line.phi2),
-                       float(line.u[i]), line.flank, float(q[i]), float(st.pressure[k][i]),
-                       float(st.half_width[k][i]),
-                       float(st.film[k][i] * 1e3) if loaded else None,
-                       float(st.film_parameter[k][i]) if loaded else None, float(speed[i]),
-                       roller_number(design, line.roller))
+                yield (
+                    line.pair,
+                    math.degrees(st.phi1),
+                    math.degrees(line.phi2),
+                    float(line.u[i]),
+                    line.flank,
+                    float(q[i]),
+                    float(st.pressure[k][i]),
+                    float(st.half_width[k][i]),
+                    float(st.film[k][i] * 1e3) if loaded else None,
+                    float(st.film_parameter[k][i]) if loaded else None,
+                    float(speed[i]),
+                    roller_number(design, line.roller),
+                )
 
 
 def load_summary(design: Design, result: LoadResult) -> dict:
@@ -62,25 +82,44 @@ def load_summary(design: Design, result: LoadResult) -> dict:
     steps = []
     for st in result.steps:
         n_pairs = max(line.pair for line in st.lines)
-        steps.append({"phi1_deg": math.degrees(st.phi1), "wheel_lag_arcsec":
-                      math.degrees(st.sharing.lag) * 3600, "pairs": [
-                          {"pair": line.pair, "label": pair_label(line.pair, n_pairs),
-                           "roller": roller_number(design, line.roller), "flank": line.flank,
-                           "phi2_deg": math.degrees(line.phi2), "force_N": float(f),
-                           "share": float(s), "length_mm": line.length, "ends": list(line.ends)}
-                          for line, f, s in zip(st.lines, st.sharing.forces, st.sharing.shares)
-                          if f > 0]})
+        steps.append(
+            {
+                "phi1_deg": math.degrees(st.phi1),
+                "wheel_lag_arcsec": math.degrees(st.sharing.lag) * 3600,
+                "pairs": [
+                    {
+                        "pair": line.pair,
+                        "label": pair_label(line.pair, n_pairs),
+                        "roller": roller_number(design, line.roller),
+                        "flank": line.flank,
+                        "phi2_deg": math.degrees(line.phi2),
+                        "force_N": float(f),
+                        "share": float(s),
+                        "length_mm": line.length,
+                        "ends": list(line.ends),
+                    }
+                    for line, f, s in zip(st.lines, st.sharing.forces, st.sharing.shares)
+                    if f > 0
+                ],
+            }
+        )
     life = None if result.life is None else dataclasses.asdict(result.life)
     return {
-        "torque_Nm": result.torque_nm, "worm_speed_rpm": result.speed_rpm,
-        "wheel_speed_rpm": result.speed_rpm * design.i21, "roller_spin": result.roller_spin,
-        "materials": {"worm_youngs_modulus_MPa": p.worm_youngs_modulus,
-                      "worm_poisson_ratio": p.worm_poisson_ratio,
-                      "roller_youngs_modulus_MPa": p.roller_youngs_modulus,
-                      "roller_poisson_ratio": p.roller_poisson_ratio,
-                      "contact_modulus_MPa": result.e_star},
-        "lubricant": {"viscosity_Pa_s": p.lubricant_viscosity,
-                      "pressure_viscosity_per_GPa": p.lubricant_pressure_viscosity},
+        "torque_Nm": result.torque_nm,
+        "worm_speed_rpm": result.speed_rpm,
+        "wheel_speed_rpm": result.speed_rpm * design.i21,
+        "roller_spin": result.roller_spin,
+        "materials": {
+            "worm_youngs_modulus_MPa": p.worm_youngs_modulus,
+            "worm_poisson_ratio": p.worm_poisson_ratio,
+            "roller_youngs_modulus_MPa": p.roller_youngs_modulus,
+            "roller_poisson_ratio": p.roller_poisson_ratio,
+            "contact_modulus_MPa": result.e_star,
+        },
+        "lubricant": {
+            "viscosity_Pa_s": p.lubricant_viscosity,
+            "pressure_viscosity_per_GPa": p.lubricant_pressure_viscosity,
+        },
         "roughness_um": {"worm": p.worm_roughness, "roller": p.roller_roughness},
         "friction_coefficient": p.friction_coefficient,
         "allowable_contact_pressure_MPa": p.allowable_contact_pressure,
@@ -94,8 +133,9 @@ def load_summary(design: Design, result: LoadResult) -> dict:
         "friction_power_W": result.friction_power_w,
         "roller_life": life,
         "assembly_errors": result.errors,
-        "backlash_arcsec": None if result.backlash_arcsec is None else
-        {"min": min(result.backlash_arcsec), "max": max(result.backlash_arcsec)},
+        "backlash_arcsec": None
+        if result.backlash_arcsec is None
+        else {"min": min(result.backlash_arcsec), "max": max(result.backlash_arcsec)},
         "steps": steps,
         "warnings": list(result.warnings),
     }
@@ -133,9 +173,17 @@ class LoadRun:
     paths: tuple[Path, ...]
 
 
-def run_load(params: DriveParams, torque_nm: float, speed_rpm: float, out: str | Path,
-             errors: AssemblyErrors | None = None, roller_spin: str = RollerSpin.FIXED, steps: int = 24,
-             slices: int = 40, progress: Callable[[], Any] | None = None) -> LoadRun:
+def run_load(
+    params: DriveParams,
+    torque_nm: float,
+    speed_rpm: float,
+    out: str | Path,
+    errors: AssemblyErrors | None = None,
+    roller_spin: str = RollerSpin.FIXED,
+    steps: int = 24,
+    slices: int = 40,
+    progress: Callable[[], Any] | None = None,
+) -> LoadRun:
     """Resolve the design, run the load analysis, write its three files into ``out``.
 
     Args:
@@ -156,6 +204,14 @@ def run_load(params: DriveParams, torque_nm: float, speed_rpm: float, out: str |
     errors = errors if errors is not None else AssemblyErrors()
     if not errors.is_zero:
         check_errors(design, errors)
-    result = load_analysis(design, torque_nm, speed_rpm, errors=errors, roller_spin=roller_spin,
-                           steps=steps, slices=slices, progress=progress)
+    result = load_analysis(
+        design,
+        torque_nm,
+        speed_rpm,
+        errors=errors,
+        roller_spin=roller_spin,
+        steps=steps,
+        slices=slices,
+        progress=progress,
+    )
     return LoadRun(design, result, tuple(write_load(out, design, result)))

@@ -9,9 +9,10 @@ The analysis: :mod:`rollerworm.contact.tca`.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 from ..contact.errors import AssemblyErrors
 from ..contact.sensitivity import Sensitivity, sensitivity
@@ -21,23 +22,50 @@ from ..export.folder import ensure_writable_dir
 from ..export.json_file import write_json
 from ..export.png import write_png
 from ..geometry.design import Design
+from ..geometry.envelope import FLANKS
 from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from ..geometry.units import finite_or_none
-from ..geometry.envelope import FLANKS
 
-TCA_COLUMNS = ("step", "phi1_deg", "te_A_arcsec", "te_B_arcsec", "backlash_arcsec", "roller_A",
-               "roller_B", "u_A_mm", "u_B_mm", "theta_A_deg", "theta_B_deg", "edge_A", "edge_B",
-               "edge_kind_A", "edge_kind_B")
-SENSITIVITY_COLUMNS = ("error", "unit", "backlash_max_plus", "backlash_max_minus",
-                       "backlash_min_plus", "backlash_min_minus", "te_pp_A", "te_pp_B")
+TCA_COLUMNS = (
+    "step",
+    "phi1_deg",
+    "te_A_arcsec",
+    "te_B_arcsec",
+    "backlash_arcsec",
+    "roller_A",
+    "roller_B",
+    "u_A_mm",
+    "u_B_mm",
+    "theta_A_deg",
+    "theta_B_deg",
+    "edge_A",
+    "edge_B",
+    "edge_kind_A",
+    "edge_kind_B",
+)
+SENSITIVITY_COLUMNS = (
+    "error",
+    "unit",
+    "backlash_max_plus",
+    "backlash_max_minus",
+    "backlash_min_plus",
+    "backlash_min_minus",
+    "te_pp_A",
+    "te_pp_B",
+)
 
 
 def tca_rows(result: TcaResult) -> Iterator[list[Any]]:
     """Rows of ``tca.csv`` in the order of :data:`TCA_COLUMNS` (empty cells: no contact)."""
     for k, p in enumerate(result.phi1):
-        row: list[Any] = [k, math.degrees(p), finite_or_none(result.te_arcsec["A"][k]),
-               finite_or_none(result.te_arcsec["B"][k]), finite_or_none(result.backlash_arcsec[k])]
+        row: list[Any] = [
+            k,
+            math.degrees(p),
+            finite_or_none(result.te_arcsec["A"][k]),
+            finite_or_none(result.te_arcsec["B"][k]),
+            finite_or_none(result.backlash_arcsec[k]),
+        ]
         row += [int(result.roller[f][k]) or None for f in FLANKS]
         row += [finite_or_none(result.u_mm[f][k]) for f in FLANKS]
         row += [finite_or_none(result.theta_deg[f][k]) for f in FLANKS]
@@ -46,21 +74,25 @@ def tca_rows(result: TcaResult) -> Iterator[list[Any]]:
         yield row
 
 
-def tca_document(result: TcaResult,
-                 sensitivity: Sensitivity | None = None) -> dict[str, Any]:
+def tca_document(result: TcaResult, sensitivity: Sensitivity | None = None) -> dict[str, Any]:
     """``tca.json`` (and ``--json``): the summary, every step, the sensitivity table if any."""
     doc: dict[str, Any] = result.summary()
     doc["columns"] = list(TCA_COLUMNS)
     doc["steps_table"] = [list(r) for r in tca_rows(result)]
     if sensitivity is not None:
-        doc["sensitivity"] = dict(rows=sensitivity.rows(),
-                                  max_backlash_sensitivity=sensitivity.max_backlash_sensitivity)
+        doc["sensitivity"] = dict(
+            rows=sensitivity.rows(), max_backlash_sensitivity=sensitivity.max_backlash_sensitivity
+        )
     return doc
 
 
-def write_tca(out: str | Path, design: Design, result: TcaResult,
-              nominal: TcaResult | None = None,
-              sensitivity: Sensitivity | None = None) -> list[Path]:
+def write_tca(
+    out: str | Path,
+    design: Design,
+    result: TcaResult,
+    nominal: TcaResult | None = None,
+    sensitivity: Sensitivity | None = None,
+) -> list[Path]:
     """Write ``tca.csv``, ``tca.png``, ``sensitivity.csv`` (if given) and ``tca.json`` (last).
 
     Returns:
@@ -75,8 +107,11 @@ def write_tca(out: str | Path, design: Design, result: TcaResult,
     write_png(paths[1], png_bytes(plot_tca(design, result, nominal)))
     if sensitivity is not None:
         paths.append(out / "sensitivity.csv")
-        write_csv(paths[-1], SENSITIVITY_COLUMNS,
-                  ([r[c] for c in SENSITIVITY_COLUMNS] for r in sensitivity.rows()))
+        write_csv(
+            paths[-1],
+            SENSITIVITY_COLUMNS,
+            ([r[c] for c in SENSITIVITY_COLUMNS] for r in sensitivity.rows()),
+        )
     paths.append(out / "tca.json")
     write_json(paths[-1], tca_document(result, sensitivity))
     return paths
@@ -101,10 +136,14 @@ class TcaRun:
     document: dict[str, Any]
 
 
-def run_tca(params: DriveParams, errors: AssemblyErrors | None = None,
-            steps: int = DEFAULT_STEPS,
-            split_shift: float = 0.0, with_sensitivity: bool = False,
-            out: str | Path | None = None) -> TcaRun:
+def run_tca(
+    params: DriveParams,
+    errors: AssemblyErrors | None = None,
+    steps: int = DEFAULT_STEPS,
+    split_shift: float = 0.0,
+    with_sensitivity: bool = False,
+    out: str | Path | None = None,
+) -> TcaRun:
     """Resolve the design, run the tooth contact analysis, write the files into ``out``.
 
     Args:

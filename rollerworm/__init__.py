@@ -31,14 +31,14 @@ from __future__ import annotations
 
 from typing import Any
 
+from .contact.errors import AssemblyErrors
+from .contact.tca import TcaResult, tca
 from .geometry.design import Design
 from .geometry.envelope import Envelope
 from .geometry.errors import ArgumentError, DesignError, RollerwormError
 from .geometry.params import DriveParams, load_params, params_from_mapping
 from .geometry.rules import resolve
 from .geometry.summary import describe
-from .contact.errors import AssemblyErrors
-from .contact.tca import TcaResult, tca
 from .load.analysis import LoadResult, load_analysis
 from .machining.options import CuttingOptions
 from .machining.toolpath import Toolpath
@@ -49,10 +49,27 @@ __version__ = "0.1.0"
 _LAZY = ("build", "DriveModel", "check", "CheckResult", "explore")
 """Public names of the CAD, check and exploration layers, imported on first access."""
 
-__all__ = ["AssemblyErrors", "ArgumentError", "CuttingOptions", "Design", "DesignError",
-           "DriveParams", "Envelope", "LoadResult", "RollerwormError", "TcaResult", "Toolpath",
-           "describe", "load_analysis", "load_params", "params_from_mapping", "plan_machining",
-           "resolve", "tca", *_LAZY]
+__all__ = [
+    "AssemblyErrors",
+    "ArgumentError",
+    "CuttingOptions",
+    "Design",
+    "DesignError",
+    "DriveParams",
+    "Envelope",
+    "LoadResult",
+    "RollerwormError",
+    "TcaResult",
+    "Toolpath",
+    "describe",
+    "load_analysis",
+    "load_params",
+    "params_from_mapping",
+    "plan_machining",
+    "resolve",
+    "tca",
+    *_LAZY,
+]
 
 
 def __getattr__(name: str) -> Any:

@@ -11,7 +11,7 @@ examples again and compares; the expensive ones are marked ``proof`` there.
     python scripts/docs_examples.py                 # run every example, rewrite the files
     python scripts/docs_examples.py info tca-json   # only these ids
     python scripts/docs_examples.py --cheap         # only the examples the default tests re-run
-    python scripts/docs_examples.py --check         # compare instead of writing; exit 1 on a difference
+    python scripts/docs_examples.py --check         # compare, not write; exit 1 on a difference
 
 Rules that keep the files stable:
 
@@ -66,23 +66,43 @@ class Example:
 
 EXAMPLES: tuple[Example, ...] = (
     Example("info", ("info", SAMPLE)),
-    Example("info-refused", ("info", SAMPLE, "--set", "roller_radius=12"), exit_code=2,
-            stderr=True),
+    Example(
+        "info-refused", ("info", SAMPLE, "--set", "roller_radius=12"), exit_code=2, stderr=True
+    ),
     Example("tca-json", ("tca", SAMPLE, *WORKED_ERRORS, "--steps", "36", "--json"), lines=30),
     Example("analyze", ("analyze", SAMPLE, "--out", "{out}")),
     Example("tca", ("tca", SAMPLE, *WORKED_ERRORS), proof=True),
     Example("tca-split", ("tca", "samples/split.toml", *WORKED_ERRORS), proof=True),
     Example("tca-sensitivity", ("tca", SAMPLE, "--sensitivity"), proof=True),
     Example("check", ("check", SAMPLE, "--steps", "24"), proof=True),
-    Example("load", ("load", SAMPLE, "--torque", "100", "--speed", "300", "--out", "{out}"),
-            proof=True),
+    Example(
+        "load", ("load", SAMPLE, "--torque", "100", "--speed", "300", "--out", "{out}"), proof=True
+    ),
     Example("machine", ("machine", SAMPLE, "--out", "{out}"), proof=True),
-    Example("sweep", ("sweep", SAMPLE, "--param", "roller_radius", "--values", "5:8:1",
-                      "--out", "{out}"), proof=True),
+    Example(
+        "sweep",
+        ("sweep", SAMPLE, "--param", "roller_radius", "--values", "5:8:1", "--out", "{out}"),
+        proof=True,
+    ),
     Example("build", ("build", SAMPLE, "--out", "{out}"), proof=True),
-    Example("explore", ("explore", SAMPLE, "--space", "samples/explore-a75-z20.toml",
-                        "--trials", "16", "--workers", "2", "--verify", "1", "--out", "{out}"),
-            proof=True),
+    Example(
+        "explore",
+        (
+            "explore",
+            SAMPLE,
+            "--space",
+            "samples/explore-a75-z20.toml",
+            "--trials",
+            "16",
+            "--workers",
+            "2",
+            "--verify",
+            "1",
+            "--out",
+            "{out}",
+        ),
+        proof=True,
+    ),
 )
 
 COMMANDS = ("info", "build", "check", "analyze", "sweep", "tca", "load", "machine", "explore")
@@ -123,17 +143,24 @@ def run_example(example: Example, python: str = sys.executable) -> str:
     with tempfile.TemporaryDirectory(prefix=f"docs-{example.id}-") as tmp:
         out = str(Path(tmp) / "out")
         argv = [arg.replace("{out}", out) for arg in example.argv]
-        proc = subprocess.run([python, "-m", "rollerworm.cli", *argv], cwd=REPO,
-                              capture_output=True, text=True, env={**os.environ, "CI": "true", "COLUMNS": "100"})
+        proc = subprocess.run(
+            [python, "-m", "rollerworm.cli", *argv],
+            cwd=REPO,
+            capture_output=True,
+            text=True,
+            env={**os.environ, "CI": "true", "COLUMNS": "100"},
+        )
         if proc.returncode != example.exit_code:
-            raise RuntimeError(f"{example.id}: `{command_line(example)}` exited "
-                               f"{proc.returncode}, expected {example.exit_code}:\n"
-                               f"{proc.stdout}{proc.stderr}")
+            raise RuntimeError(
+                f"{example.id}: `{command_line(example)}` exited "
+                f"{proc.returncode}, expected {example.exit_code}:\n"
+                f"{proc.stdout}{proc.stderr}"
+            )
         output = proc.stdout + (proc.stderr if example.stderr else "")
         output = output.replace(out, f"out/{example.id}")
     shown = output.rstrip().split("\n")
     if example.lines is not None and len(shown) > example.lines:
-        output = "\n".join(shown[:example.lines] + ["..."])
+        output = "\n".join(shown[: example.lines] + ["..."])
     return mask(f"$ {command_line(example)}\n{output.rstrip()}\n")
 
 
@@ -142,7 +169,7 @@ def _tokens(text: str) -> list[tuple[str, str]]:
     items: list[tuple[str, str]] = []
     pos = 0
     for match in _NUMBER.finditer(text):
-        items.append(("text", text[pos:match.start()]))
+        items.append(("text", text[pos : match.start()]))
         items.append(("num", match.group(0)))
         pos = match.end()
     items.append(("text", text[pos:]))

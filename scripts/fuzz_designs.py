@@ -70,21 +70,33 @@ def max_roller_radius(a: float, z2: int) -> float:
     return 2 * a * math.sin(math.pi / z2) / 2.2
 
 
-def design_values(a: float, z1: int, z2: int, r_fraction: float, k1: float, hand: str,
-                  layout: str) -> dict:
+def design_values(
+    a: float, z1: int, z2: int, r_fraction: float, k1: float, hand: str, layout: str
+) -> dict:
     """Configuration keys of one point of :data:`SPACE` (lengths rounded to 1 um)."""
-    return dict(centre_distance=round(a, 3), worm_starts=int(z1), roller_count=int(z2),
-                roller_radius=round(r_fraction * max_roller_radius(a, z2), 3),
-                throat_coefficient=round(k1, 4), hand=hand, layout=layout)
+    return dict(
+        centre_distance=round(a, 3),
+        worm_starts=int(z1),
+        roller_count=int(z2),
+        roller_radius=round(r_fraction * max_roller_radius(a, z2), 3),
+        throat_coefficient=round(k1, 4),
+        hand=hand,
+        layout=layout,
+    )
 
 
 def random_values(rng) -> dict:
     """One random design of :data:`SPACE` from a ``random.Random``."""
     s = SPACE
-    return design_values(rng.uniform(*s["centre_distance"]), rng.randint(*s["worm_starts"]),
-                         rng.randint(*s["roller_count"]), rng.uniform(*s["roller_radius_fraction"]),
-                         rng.uniform(*s["throat_coefficient"]), rng.choice(s["hand"]),
-                         rng.choice(s["layout"]))
+    return design_values(
+        rng.uniform(*s["centre_distance"]),
+        rng.randint(*s["worm_starts"]),
+        rng.randint(*s["roller_count"]),
+        rng.uniform(*s["roller_radius_fraction"]),
+        rng.uniform(*s["throat_coefficient"]),
+        rng.choice(s["hand"]),
+        rng.choice(s["layout"]),
+    )
 
 
 def _lap(figures: dict, name: str, since: float) -> float:
@@ -94,12 +106,18 @@ def _lap(figures: dict, name: str, since: float) -> float:
 
 
 def _refused(stage: str, exc, started: float) -> dict:
-    return dict(status="refused", stage=stage, parameter=exc.parameter, reason=str(exc),
-                seconds=round(time.perf_counter() - started, 2))
+    return dict(
+        status="refused",
+        stage=stage,
+        parameter=exc.parameter,
+        reason=str(exc),
+        seconds=round(time.perf_counter() - started, 2),
+    )
 
 
-def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
-             self_intersection: bool = True) -> dict:
+def run_case(
+    values: dict, seed: int = 0, flank_points: int = FLANK_POINTS, self_intersection: bool = True
+) -> dict:
     """Resolve, build and check one design in this process.
 
     Args:
@@ -113,9 +131,9 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         stage (``design`` or ``cad``), parameter and reason, or the failed checks.
     """
     started = time.perf_counter()
-    from rollerworm.geometry.rules import resolve
     from rollerworm.geometry.errors import DesignError
     from rollerworm.geometry.params import params_from_mapping
+    from rollerworm.geometry.rules import resolve
 
     try:
         design = resolve(params_from_mapping(values))
@@ -130,11 +148,20 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
         shape = build_worm(design).shape
     except DesignError as exc:
         return _refused("cad", exc, started)
-    figures = {"worm_length_mm": design.worm_length,
-               "build_seconds": round(time.perf_counter() - built_at, 2)}
+    figures = {
+        "worm_length_mm": design.worm_length,
+        "build_seconds": round(time.perf_counter() - built_at, 2),
+    }
     stage = time.perf_counter()
-    audit = audit_worm(design, shape, flank_points=flank_points, seed=seed, step=True,
-                       stl_tolerance=STL_TOLERANCE_MM, self_intersection=self_intersection)
+    audit = audit_worm(
+        design,
+        shape,
+        flank_points=flank_points,
+        seed=seed,
+        step=True,
+        stl_tolerance=STL_TOLERANCE_MM,
+        self_intersection=self_intersection,
+    )
     _lap(figures, "audit", stage)
     figures.update(audit.figures())
     failed = list(audit.failures)
@@ -143,16 +170,23 @@ def run_case(values: dict, seed: int = 0, flank_points: int = FLANK_POINTS,
     checked_at = time.perf_counter()
     mesh_check = check(design, shape, steps=CHECK_STEPS, tolerance=CHECK_TOLERANCE_MM)
     figures["check_seconds"] = round(time.perf_counter() - checked_at, 2)
-    figures.update(check_penetration_mm=mesh_check.penetration_mm,
-                   check_volume_mm3=mesh_check.volume_mm3,
-                   check_backlash_arcsec=mesh_check.backlash_arcsec)
+    figures.update(
+        check_penetration_mm=mesh_check.penetration_mm,
+        check_volume_mm3=mesh_check.volume_mm3,
+        check_backlash_arcsec=mesh_check.backlash_arcsec,
+    )
     failed += [f"check: {f.describe()}" for f in mesh_check.failures()]
     figures["seconds"] = round(time.perf_counter() - started, 2)
     return dict(status="failed" if failed else "built", failed=failed, **figures)
 
 
-def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIMEOUT_S,
-                      flank_points: int = FLANK_POINTS, self_intersection: bool = True) -> dict:
+def run_in_subprocess(
+    values: dict,
+    seed: int = 0,
+    timeout: float = DEFAULT_TIMEOUT_S,
+    flank_points: int = FLANK_POINTS,
+    self_intersection: bool = True,
+) -> dict:
     """:func:`run_case` in a fresh interpreter; ``hung`` after ``timeout`` seconds.
 
     Returns:
@@ -161,9 +195,18 @@ def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIME
     """
     with tempfile.TemporaryDirectory() as tmp:
         result_file = Path(tmp) / "result.json"
-        cmd = [sys.executable, str(Path(__file__).resolve()), "--one", json.dumps(values),
-               "--seed", str(seed), "--flank-points", str(flank_points),
-               "--result", str(result_file)] + ([] if self_intersection else ["--no-self-intersection"])
+        cmd = [
+            sys.executable,
+            str(Path(__file__).resolve()),
+            "--one",
+            json.dumps(values),
+            "--seed",
+            str(seed),
+            "--flank-points",
+            str(flank_points),
+            "--result",
+            str(result_file),
+        ] + ([] if self_intersection else ["--no-self-intersection"])
         started = time.perf_counter()
         try:
             proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
@@ -174,8 +217,9 @@ def run_in_subprocess(values: dict, seed: int = 0, timeout: float = DEFAULT_TIME
                 result = json.loads(result_file.read_text())
             else:
                 tail = (proc.stderr or proc.stdout).strip().splitlines()[-5:]
-                result = dict(status="failed", failed=[f"exit code {proc.returncode}"],
-                              error="\n".join(tail))
+                result = dict(
+                    status="failed", failed=[f"exit code {proc.returncode}"], error="\n".join(tail)
+                )
         result.setdefault("seconds", round(time.perf_counter() - started, 2))
     return dict(values=values, seed=seed, **result)
 
@@ -194,11 +238,12 @@ def summarize(results: list[dict]) -> dict:
     for r in results:
         if r["status"] == "refused":
             examples.setdefault(reason_kind(r), dict(values=r["values"], reason=r["reason"]))
-    return dict(count=len(results), **{k: counts.get(k, 0) for k in
-                                       ("built", "refused", "failed", "hung")},
-                refusal_kinds=[dict(kind=k, count=n, example=examples[k])
-                               for k, n in kinds.most_common()],
-                failures=[r for r in results if r["status"] in ("failed", "hung")])
+    return dict(
+        count=len(results),
+        **{k: counts.get(k, 0) for k in ("built", "refused", "failed", "hung")},
+        refusal_kinds=[dict(kind=k, count=n, example=examples[k]) for k, n in kinds.most_common()],
+        failures=[r for r in results if r["status"] in ("failed", "hung")],
+    )
 
 
 def _one(args) -> int:
@@ -217,8 +262,13 @@ def _one(args) -> int:
 
 def _write_summary(args, results: list[dict]) -> dict:
     summary = summarize(results)
-    summary.update(seed=args.seed, timeout_s=args.timeout, requested=args.count,
-                   self_intersection=args.self_intersection, cases=results)
+    summary.update(
+        seed=args.seed,
+        timeout_s=args.timeout,
+        requested=args.count,
+        self_intersection=args.self_intersection,
+        cases=results,
+    )
     with atomic_path(Path(args.json)) as tmp:
         tmp.write_text(json.dumps(summary, indent=1, default=float) + "\n")
     return summary
@@ -228,16 +278,28 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=300, help="number of random designs")
     parser.add_argument("--seed", type=int, default=DEFAULT_SEED)
-    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
-                        help="seconds per design before it counts as hung")
+    parser.add_argument(
+        "--timeout",
+        type=float,
+        default=DEFAULT_TIMEOUT_S,
+        help="seconds per design before it counts as hung",
+    )
     parser.add_argument("--flank-points", type=int, default=FLANK_POINTS)
     parser.add_argument("--json", default="fuzz-summary.json", help="summary file")
-    parser.add_argument("--jobs", type=int, default=2,
-                        help="designs run at once (workers of the local cluster)")
-    parser.add_argument("--scheduler", metavar="ADDRESS",
-                        help="run on an existing dask cluster instead of a local one")
-    parser.add_argument("--no-self-intersection", dest="self_intersection",
-                        action="store_false", help="skip BOPAlgo_CheckerSI (the slowest check)")
+    parser.add_argument(
+        "--jobs", type=int, default=2, help="designs run at once (workers of the local cluster)"
+    )
+    parser.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help="run on an existing dask cluster instead of a local one",
+    )
+    parser.add_argument(
+        "--no-self-intersection",
+        dest="self_intersection",
+        action="store_false",
+        help="skip BOPAlgo_CheckerSI (the slowest check)",
+    )
     parser.add_argument("--one", metavar="JSON", help=argparse.SUPPRESS)
     parser.add_argument("--result", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
@@ -251,9 +313,17 @@ def main(argv: list[str] | None = None) -> int:
     rng = random.Random(args.seed)
     designs = [random_values(rng) for _ in range(args.count)]
     with Executor(args.scheduler, None if args.scheduler else max(1, args.jobs)) as executor:
-        futures = [executor.submit(run_in_subprocess, values, args.seed + k, args.timeout,
-                                   args.flank_points, args.self_intersection)
-                   for k, values in enumerate(designs)]
+        futures = [
+            executor.submit(
+                run_in_subprocess,
+                values,
+                args.seed + k,
+                args.timeout,
+                args.flank_points,
+                args.self_intersection,
+            )
+            for k, values in enumerate(designs)
+        ]
         results = []
         for k, future in enumerate(futures):
             r = future.result()
@@ -261,18 +331,28 @@ def main(argv: list[str] | None = None) -> int:
             if r["status"] == "hung":
                 extra = f"no result within {args.timeout:g} s"
             else:
-                extra = (r.get("reason") or "; ".join(r.get("failed", [])) or
-                         f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um")
-            print(f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
-                  f"{json.dumps(r['values'])}  {extra[:160]}", flush=True)
+                extra = (
+                    r.get("reason")
+                    or "; ".join(r.get("failed", []))
+                    or f"deviation {r.get('max_flank_deviation_mm', float('nan')) * 1000:.3f} um"
+                )
+            print(
+                f"[{k + 1}/{args.count}] {r['status']:8s} {r['seconds']:6.1f} s  "
+                f"{json.dumps(r['values'])}  {extra[:160]}",
+                flush=True,
+            )
             summary = _write_summary(args, results)  # after every case: a stopped run keeps it
-    print(f"\n{summary['count']} designs (seed {args.seed}): {summary['built']} built, "
-          f"{summary['refused']} refused, {summary['failed']} failed, {summary['hung']} hung")
+    print(
+        f"\n{summary['count']} designs (seed {args.seed}): {summary['built']} built, "
+        f"{summary['refused']} refused, {summary['failed']} failed, {summary['hung']} hung"
+    )
     for kind in summary["refusal_kinds"]:
         print(f"  refused x{kind['count']:3d}  {kind['kind']}")
     for r in summary["failures"]:
-        print(f"  {r['status'].upper()}  {json.dumps(r['values'])}  "
-              f"{'; '.join(r.get('failed', []))} {r.get('error', '')[-300:]}")
+        print(
+            f"  {r['status'].upper()}  {json.dumps(r['values'])}  "
+            f"{'; '.join(r.get('failed', []))} {r.get('error', '')[-300:]}"
+        )
     print(f"wrote {args.json}")
     return 0 if summary["failed"] == summary["hung"] == 0 else 1
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -11,18 +11,18 @@ SAMPLES_DIR = Path(__file__).resolve().parents[1] / "samples"
 CAD_SAMPLES = ["paper-a75-z20", "a110-z30-r9", "z1-2", "left-hand", "split"]
 
 
-@lru_cache(maxsize=None)
+@cache
 def built(name: str):
     """The resolved design and DriveModel of a sample (cached for the session)."""
     from rollerworm.cad.model import build
-    from rollerworm.geometry.rules import resolve
     from rollerworm.geometry.params import load_params
+    from rollerworm.geometry.rules import resolve
 
     design = resolve(load_params(SAMPLES_DIR / f"{name}.toml"))
     return design, build(design)
 
 
-@lru_cache(maxsize=None)
+@cache
 def worm_of(name: str, overrides: tuple[str, ...] = ()):
     """The worm solid (``TopoDS_Solid``) of a sample with ``--set`` overrides, built once."""
     if not overrides:
@@ -34,15 +34,21 @@ def worm_of(name: str, overrides: tuple[str, ...] = ()):
     return build_worm(resolve(load_params(SAMPLES_DIR / f"{name}.toml", overrides))).shape
 
 
-@lru_cache(maxsize=None)
+@cache
 def audited(name: str):
     """The worm audit of a sample (cached for the session): 1000 random analytic points per
     flank, the STEP round trip and a triangulation at 0.005 mm."""
     from rollerworm.cad.audit import audit_worm
 
     design, model = built(name)
-    return audit_worm(design, model.worm_solid.shape, flank_points=1000, seed=7, step=True,
-                      stl_tolerance=AUDIT_STL_TOLERANCE)
+    return audit_worm(
+        design,
+        model.worm_solid.shape,
+        flank_points=1000,
+        seed=7,
+        step=True,
+        stl_tolerance=AUDIT_STL_TOLERANCE,
+    )
 
 
 AUDIT_STL_TOLERANCE = 0.005  # mm

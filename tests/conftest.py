@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.params import load_params
+from rollerworm.geometry.rules import resolve
 
 SAMPLES = Path(__file__).resolve().parent.parent / "samples"
 SAMPLE = SAMPLES / "paper-a75-z20.toml"
@@ -27,6 +27,20 @@ def sample_build(tmp_path_factory):
     from rollerworm.cli import main
 
     out = tmp_path_factory.mktemp("sample-build")
-    assert main(["build", str(SAMPLE), "--out", str(out), "--quiet", "--phi1", "5",
-                 "--formats", "step,stl,3mf,glb"]) == 0
+    assert (
+        main(
+            [
+                "build",
+                str(SAMPLE),
+                "--out",
+                str(out),
+                "--quiet",
+                "--phi1",
+                "5",
+                "--formats",
+                "step,stl,3mf,glb",
+            ]
+        )
+        == 0
+    )
     return out

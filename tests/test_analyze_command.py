@@ -9,19 +9,28 @@ from pathlib import Path
 import pytest
 
 from rollerworm.cli import main
+from rollerworm.cli.options import study_values
 from rollerworm.export.atomic import atomic_path
 from rollerworm.figures.meshing import plot_contact_lines, plot_performance, plot_study
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.performance import analyze_mesh
-from rollerworm.cli.options import study_values
+from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.study import run_study
 
 SAMPLE = str(Path(__file__).resolve().parents[1] / "samples" / "paper-a75-z20.toml")
-REQUIRED = ("pair", "phi1_deg", "phi2_deg", "u_mm", "theta_deg", "flank",
-            "induced_curvature_per_mm", "lubrication_angle_deg", "entrainment_velocity_mm_s",
-            "sliding_velocity_mm_s")
+REQUIRED = (
+    "pair",
+    "phi1_deg",
+    "phi2_deg",
+    "u_mm",
+    "theta_deg",
+    "flank",
+    "induced_curvature_per_mm",
+    "lubrication_angle_deg",
+    "entrainment_velocity_mm_s",
+    "sliding_velocity_mm_s",
+)
 
 
 def _read(path):
@@ -37,8 +46,12 @@ def sample_design():
 @pytest.mark.parametrize("spin", ["fixed", "rolling"])
 def test_analyze_writes_csv_with_finite_values_and_both_plots(tmp_path, spin):
     out = tmp_path / "out"
-    assert main(["analyze", SAMPLE, "--out", str(out), "--phi1", "5",
-                 "--roller-spin", spin, "--quiet"]) == 0
+    assert (
+        main(
+            ["analyze", SAMPLE, "--out", str(out), "--phi1", "5", "--roller-spin", spin, "--quiet"]
+        )
+        == 0
+    )
     rows = _read(out / "analysis.csv")
     assert rows and set(REQUIRED) <= set(rows[0])
     for row in rows:
@@ -56,14 +69,20 @@ def test_analyze_writes_csv_with_finite_values_and_both_plots(tmp_path, spin):
     for name in ("contact_lines.png", "performance.png"):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sorted(p.name for p in out.iterdir()) == [
-        "analysis.csv", "contact_lines.png", "performance.png"]  # no temporary files left
+        "analysis.csv",
+        "contact_lines.png",
+        "performance.png",
+    ]  # no temporary files left
 
 
-@pytest.mark.parametrize("argv, name", [
-    (["--phi1", "nan"], "--phi1"),
-    (["--set", "roller_radius=-1"], "roller_radius"),
-    (["--roller-spin", "skid"], "--roller-spin"),
-])
+@pytest.mark.parametrize(
+    "argv, name",
+    [
+        (["--phi1", "nan"], "--phi1"),
+        (["--set", "roller_radius=-1"], "roller_radius"),
+        (["--roller-spin", "skid"], "--roller-spin"),
+    ],
+)
 def test_analyze_bad_input_exits_2_with_one_line_naming_it(tmp_path, capsys, argv, name):
     assert main(["analyze", SAMPLE, "--out", str(tmp_path / "o"), "--quiet", *argv]) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -79,8 +98,10 @@ def test_analyze_out_that_is_a_file_is_refused(tmp_path, capsys):
 
 def test_sweep_marks_overlapping_rollers_infeasible_and_plots_only_feasible(tmp_path, capsys):
     out = tmp_path / "sw"
-    assert main(["sweep", SAMPLE, "--param", "roller_count", "--values", "20,40",
-                 "--out", str(out)]) == 0
+    assert (
+        main(["sweep", SAMPLE, "--param", "roller_count", "--values", "20,40", "--out", str(out)])
+        == 0
+    )
     rows = _read(out / "sweep.csv")
     bad = [r for r in rows if r["value"] == "40"]
     good = [r for r in rows if r["value"] == "20"]
@@ -117,15 +138,43 @@ def test_values_ranges_include_stop_and_integer_keys_need_integers():
 
 
 def test_sweep_cli_bad_values_exits_2(tmp_path, capsys):
-    assert main(["sweep", SAMPLE, "--param", "roller_radius", "--values", "5-11",
-                 "--out", str(tmp_path), "--quiet"]) == 2
+    assert (
+        main(
+            [
+                "sweep",
+                SAMPLE,
+                "--param",
+                "roller_radius",
+                "--values",
+                "5-11",
+                "--out",
+                str(tmp_path),
+                "--quiet",
+            ]
+        )
+        == 2
+    )
     assert "--values" in capsys.readouterr().err
 
 
 def test_roller_radius_sweep_of_the_paper_covers_every_value(tmp_path):
     # its wall time is printed by benchmarks/study_time.py
-    assert main(["sweep", SAMPLE, "--param", "roller_radius", "--values", "5:11:1",
-                 "--out", str(tmp_path), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "sweep",
+                SAMPLE,
+                "--param",
+                "roller_radius",
+                "--values",
+                "5:11:1",
+                "--out",
+                str(tmp_path),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     values = {float(r["value"]) for r in _read(tmp_path / "sweep.csv")}
     assert values == {5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0}
 
@@ -138,7 +187,7 @@ def test_plots_have_unit_labels_and_legends(sample_design):
     analysis = analyze_mesh(sample_design, 0.0)
     perf = _labels(plot_performance(analysis))
     assert len(perf) == 4
-    units = sorted(y[y.rfind("("):] for _, y, _ in perf)
+    units = sorted(y[y.rfind("(") :] for _, y, _ in perf)
     assert units == ["(1/mm)", "(deg)", "(mm/s)", "(mm/s)"]
     for x, _, legend in perf:
         assert "(mm)" in x and legend is not None and legend.get_texts()

@@ -22,11 +22,10 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import SAMPLE
 
 from rollerworm.cli import main
 from rollerworm.cli.options import PHI1_LIMIT_DEG, phi1_deg
-
-from conftest import SAMPLE
 
 GOOD = SAMPLE.read_text(encoding="utf-8")
 _REQUIRED = "centre_distance = 75.0\nroller_count = 20\nroller_radius = 7.0\n"
@@ -67,16 +66,27 @@ ROWS = [
     ("check-missing-file", ["check", "{missing}"], "does not exist"),
     ("info-config-is-a-folder", ["info", "{dir}"], "cannot be read"),
     ("info-malformed-toml", ["info", "{cfg:malformed}"], "not valid TOML"),
-    ("analyze-malformed-toml", ["analyze", "{cfg:malformed}", "--out", "{out}"],
-     "not valid TOML"),
+    ("analyze-malformed-toml", ["analyze", "{cfg:malformed}", "--out", "{out}"], "not valid TOML"),
     ("info-unclosed-string", ["info", "{cfg:unclosed}"], "not valid TOML"),
     ("info-duplicate-key", ["info", "{cfg:duplicate}"], "not valid TOML"),
     ("info-not-utf8", ["info", "{cfg:latin1}"], "cannot be read"),
     ("info-toml-table", ["info", "{cfg:table}"], "tables"),
     ("info-empty-file", ["info", "{cfg:empty}"], "centre_distance"),
     ("info-missing-roller-radius", ["info", "{cfg:no_radius}"], "roller_radius"),
-    ("sweep-missing-roller-count", ["sweep", "{cfg:no_count}", "--param", "roller_radius",
-                                    "--values", "5:7:1", "--out", "{out}"], "roller_count"),
+    (
+        "sweep-missing-roller-count",
+        [
+            "sweep",
+            "{cfg:no_count}",
+            "--param",
+            "roller_radius",
+            "--values",
+            "5:7:1",
+            "--out",
+            "{out}",
+        ],
+        "roller_count",
+    ),
     ("info-unknown-key", ["info", "{cfg:misspelt}"], "roller_radious"),
     ("info-string-for-number", ["info", "{cfg:a_string}"], "centre_distance"),
     ("info-array-for-number", ["info", "{cfg:r_array}"], "roller_radius"),
@@ -94,18 +104,28 @@ ROWS = [
     # --- --set overrides
     ("info-set-without-equals", ["info", "{sample}", "--set", "roller_radius"], "--set"),
     ("info-set-empty-value", ["info", "{sample}", "--set", "roller_radius="], "roller_radius"),
-    ("info-set-huge-float-key", ["info", "{sample}", "--set", f"centre_distance={BIG}"],
-     "centre_distance"),
-    ("info-set-huge-int-key", ["info", "{sample}", "--set", f"roller_count={BIG}"],
-     "roller_count"),
-    ("info-set-minus-inf-count", ["info", "{sample}", "--set", "roller_count=-inf"],
-     "roller_count"),
-    ("info-set-negative-length", ["info", "{sample}", "--set", "worm_length=-10"],
-     "worm_length"),
-    ("build-colliding-rollers", ["build", "{sample}", "--out", "{out}",
-                                 "--set", "roller_radius=12"], "roller_radius"),
-    ("analyze-colliding-rollers", ["analyze", "{sample}", "--out", "{out}",
-                                   "--set", "roller_radius=12"], "roller_radius"),
+    (
+        "info-set-huge-float-key",
+        ["info", "{sample}", "--set", f"centre_distance={BIG}"],
+        "centre_distance",
+    ),
+    ("info-set-huge-int-key", ["info", "{sample}", "--set", f"roller_count={BIG}"], "roller_count"),
+    (
+        "info-set-minus-inf-count",
+        ["info", "{sample}", "--set", "roller_count=-inf"],
+        "roller_count",
+    ),
+    ("info-set-negative-length", ["info", "{sample}", "--set", "worm_length=-10"], "worm_length"),
+    (
+        "build-colliding-rollers",
+        ["build", "{sample}", "--out", "{out}", "--set", "roller_radius=12"],
+        "roller_radius",
+    ),
+    (
+        "analyze-colliding-rollers",
+        ["analyze", "{sample}", "--out", "{out}", "--set", "roller_radius=12"],
+        "roller_radius",
+    ),
     # --- command line shape
     ("no-command", [], "command"),
     ("unknown-command", ["frobnicate", "{sample}"], "frobnicate"),
@@ -114,55 +134,126 @@ ROWS = [
     ("sweep-no-param", ["sweep", "{sample}", "--values", "5:7:1", "--out", "{out}"], "--param"),
     # --- build options
     ("build-phi1-past-360", ["build", "{sample}", "--out", "{out}", "--phi1", "400"], "--phi1"),
-    ("build-phi1-below-minus-360", ["build", "{sample}", "--out", "{out}", "--phi1", "-360.5"],
-     "--phi1"),
+    (
+        "build-phi1-below-minus-360",
+        ["build", "{sample}", "--out", "{out}", "--phi1", "-360.5"],
+        "--phi1",
+    ),
     ("build-phi1-nan", ["build", "{sample}", "--out", "{out}", "--phi1", "nan"], "--phi1"),
     ("build-phi1-inf", ["build", "{sample}", "--out", "{out}", "--phi1", "inf"], "--phi1"),
-    ("build-phi1-not-a-number", ["build", "{sample}", "--out", "{out}", "--phi1", "ten"],
-     "--phi1"),
-    ("build-negative-stl-tolerance", ["build", "{sample}", "--out", "{out}",
-                                      "--stl-tolerance", "-0.01"], "--stl-tolerance"),
-    ("build-nan-stl-tolerance", ["build", "{sample}", "--out", "{out}",
-                                 "--stl-tolerance", "nan"], "--stl-tolerance"),
-    ("build-unknown-format", ["build", "{sample}", "--out", "{out}", "--formats", "step,obj"],
-     "--formats"),
+    ("build-phi1-not-a-number", ["build", "{sample}", "--out", "{out}", "--phi1", "ten"], "--phi1"),
+    (
+        "build-negative-stl-tolerance",
+        ["build", "{sample}", "--out", "{out}", "--stl-tolerance", "-0.01"],
+        "--stl-tolerance",
+    ),
+    (
+        "build-nan-stl-tolerance",
+        ["build", "{sample}", "--out", "{out}", "--stl-tolerance", "nan"],
+        "--stl-tolerance",
+    ),
+    (
+        "build-unknown-format",
+        ["build", "{sample}", "--out", "{out}", "--formats", "step,obj"],
+        "--formats",
+    ),
     ("build-no-format", ["build", "{sample}", "--out", "{out}", "--formats", ","], "--formats"),
     ("build-out-under-a-file", ["build", "{sample}", "--out", "{blocker}/sub"], "--out"),
     ("build-out-is-a-file", ["build", "{sample}", "--out", "{blocker}"], "--out"),
     # --- analyze options
-    ("analyze-phi1-past-360", ["analyze", "{sample}", "--out", "{out}", "--phi1", "400"],
-     "--phi1"),
-    ("analyze-phi1-minus-inf", ["analyze", "{sample}", "--out", "{out}", "--phi1", "-inf"],
-     "--phi1"),
-    ("analyze-unknown-roller-spin", ["analyze", "{sample}", "--out", "{out}",
-                                     "--roller-spin", "skid"], "--roller-spin"),
-    ("analyze-out-under-a-file", ["analyze", "{sample}", "--out", "{blocker}/sub/deeper"],
-     "--out"),
+    ("analyze-phi1-past-360", ["analyze", "{sample}", "--out", "{out}", "--phi1", "400"], "--phi1"),
+    (
+        "analyze-phi1-minus-inf",
+        ["analyze", "{sample}", "--out", "{out}", "--phi1", "-inf"],
+        "--phi1",
+    ),
+    (
+        "analyze-unknown-roller-spin",
+        ["analyze", "{sample}", "--out", "{out}", "--roller-spin", "skid"],
+        "--roller-spin",
+    ),
+    ("analyze-out-under-a-file", ["analyze", "{sample}", "--out", "{blocker}/sub/deeper"], "--out"),
     # --- sweep options
-    ("sweep-unknown-param", ["sweep", "{sample}", "--param", "roller_radious",
-                             "--values", "5:7:1", "--out", "{out}"], "--param"),
-    ("sweep-text-param", ["sweep", "{sample}", "--param", "hand", "--values", "1,2",
-                          "--out", "{out}"], "--param"),
-    ("sweep-values-two-fields", ["sweep", "{sample}", "--param", "roller_radius",
-                                 "--values", "5:11", "--out", "{out}"], "--values"),
-    ("sweep-values-not-numbers", ["sweep", "{sample}", "--param", "roller_radius",
-                                  "--values", "a,b", "--out", "{out}"], "--values"),
-    ("sweep-values-descending", ["sweep", "{sample}", "--param", "roller_radius",
-                                 "--values", "11:5:1", "--out", "{out}"], "--values"),
-    ("sweep-values-zero-step", ["sweep", "{sample}", "--param", "roller_radius",
-                                "--values", "5:11:0", "--out", "{out}"], "--values"),
-    ("sweep-values-empty", ["sweep", "{sample}", "--param", "roller_radius",
-                            "--values", "", "--out", "{out}"], "--values"),
-    ("sweep-values-nan", ["sweep", "{sample}", "--param", "roller_radius",
-                          "--values", "5,nan", "--out", "{out}"], "--values"),
-    ("sweep-values-too-many", ["sweep", "{sample}", "--param", "roller_radius",
-                               "--values", "1:1e9:1", "--out", "{out}"], "--values"),
-    ("sweep-fractional-roller-count", ["sweep", "{sample}", "--param", "roller_count",
-                                       "--values", "20:21:0.5", "--out", "{out}"], "--values"),
-    ("sweep-phi1-past-360", ["sweep", "{sample}", "--param", "roller_radius",
-                             "--values", "5:7:1", "--out", "{out}", "--phi1", "720"], "--phi1"),
-    ("sweep-out-under-a-file", ["sweep", "{sample}", "--param", "roller_radius",
-                                "--values", "5:7:1", "--out", "{blocker}/sub"], "--out"),
+    (
+        "sweep-unknown-param",
+        ["sweep", "{sample}", "--param", "roller_radious", "--values", "5:7:1", "--out", "{out}"],
+        "--param",
+    ),
+    (
+        "sweep-text-param",
+        ["sweep", "{sample}", "--param", "hand", "--values", "1,2", "--out", "{out}"],
+        "--param",
+    ),
+    (
+        "sweep-values-two-fields",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "5:11", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-not-numbers",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "a,b", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-descending",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "11:5:1", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-zero-step",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "5:11:0", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-empty",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-nan",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "5,nan", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-values-too-many",
+        ["sweep", "{sample}", "--param", "roller_radius", "--values", "1:1e9:1", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-fractional-roller-count",
+        ["sweep", "{sample}", "--param", "roller_count", "--values", "20:21:0.5", "--out", "{out}"],
+        "--values",
+    ),
+    (
+        "sweep-phi1-past-360",
+        [
+            "sweep",
+            "{sample}",
+            "--param",
+            "roller_radius",
+            "--values",
+            "5:7:1",
+            "--out",
+            "{out}",
+            "--phi1",
+            "720",
+        ],
+        "--phi1",
+    ),
+    (
+        "sweep-out-under-a-file",
+        [
+            "sweep",
+            "{sample}",
+            "--param",
+            "roller_radius",
+            "--values",
+            "5:7:1",
+            "--out",
+            "{blocker}/sub",
+        ],
+        "--out",
+    ),
     # --- check options
     ("check-zero-steps", ["check", "{sample}", "--steps", "0"], "--steps"),
     ("check-negative-steps", ["check", "{sample}", "--steps", "-5"], "--steps"),
@@ -171,23 +262,41 @@ ROWS = [
     ("check-zero-tolerance", ["check", "{sample}", "--tolerance", "0"], "--tolerance"),
     ("check-negative-tolerance", ["check", "{sample}", "--tolerance", "-0.01"], "--tolerance"),
     ("check-nan-tolerance", ["check", "{sample}", "--tolerance", "nan"], "--tolerance"),
-    ("check-negative-backlash-limit", ["check", "{sample}", "--max-backlash-arcsec", "-1"],
-     "--max-backlash-arcsec"),
-    ("check-inf-backlash-limit", ["check", "{sample}", "--max-backlash-arcsec", "inf"],
-     "--max-backlash-arcsec"),
-    ("check-nan-phase-error", ["check", "{sample}", "--phase-error-arcsec", "nan"],
-     "--phase-error-arcsec"),
+    (
+        "check-negative-backlash-limit",
+        ["check", "{sample}", "--max-backlash-arcsec", "-1"],
+        "--max-backlash-arcsec",
+    ),
+    (
+        "check-inf-backlash-limit",
+        ["check", "{sample}", "--max-backlash-arcsec", "inf"],
+        "--max-backlash-arcsec",
+    ),
+    (
+        "check-nan-phase-error",
+        ["check", "{sample}", "--phase-error-arcsec", "nan"],
+        "--phase-error-arcsec",
+    ),
     ("check-missing-worm", ["check", "{sample}", "--worm", "{missing}.stl"], "--worm"),
     ("check-worm-is-a-folder", ["check", "{sample}", "--worm", "{dir}"], "--worm"),
     ("check-worm-garbage-stl", ["check", "{sample}", "--worm", "{garbage_stl}"], "worm"),
     ("check-worm-garbage-step", ["check", "{sample}", "--worm", "{garbage_step}"], "worm"),
-    ("check-colliding-rollers", ["check", "{sample}", "--set", "roller_radius=12"],
-     "roller_radius"),
+    (
+        "check-colliding-rollers",
+        ["check", "{sample}", "--set", "roller_radius=12"],
+        "roller_radius",
+    ),
 ]
 
 # rows run again as a subprocess: one per command, and the cases most likely to escape
-SUBPROCESS_ROWS = ["info-set-huge-float-key", "build-phi1-past-360", "analyze-out-under-a-file",
-                   "sweep-values-two-fields", "check-zero-steps", "check-worm-garbage-step"]
+SUBPROCESS_ROWS = [
+    "info-set-huge-float-key",
+    "build-phi1-past-360",
+    "analyze-out-under-a-file",
+    "sweep-values-two-fields",
+    "check-zero-steps",
+    "check-worm-garbage-step",
+]
 
 
 @pytest.fixture
@@ -205,10 +314,15 @@ def place(tmp_path):
     blocker.write_text("x")
     (tmp_path / "garbage.stl").write_text("this is not a mesh\n")
     (tmp_path / "garbage.step").write_text("ISO-10303-21;\nnot really\n")
-    names = dict(sample=str(SAMPLE), out=str(tmp_path / "out"), blocker=str(blocker),
-                 dir=str(cfg_dir), missing=str(tmp_path / "no-such-design.toml"),
-                 garbage_stl=str(tmp_path / "garbage.stl"),
-                 garbage_step=str(tmp_path / "garbage.step"))
+    names = dict(
+        sample=str(SAMPLE),
+        out=str(tmp_path / "out"),
+        blocker=str(blocker),
+        dir=str(cfg_dir),
+        missing=str(tmp_path / "no-such-design.toml"),
+        garbage_stl=str(tmp_path / "garbage.stl"),
+        garbage_step=str(tmp_path / "garbage.step"),
+    )
 
     def fill(argv):
         out = []
@@ -236,8 +350,7 @@ def _assert_clean_refusal(code, stdout, stderr, word, tmp):
 
 
 @pytest.mark.parametrize("argv, word", [r[1:] for r in ROWS], ids=[r[0] for r in ROWS])
-def test_bad_input_exits_2_with_one_line_naming_it_and_writes_nothing(place, capsys, argv,
-                                                                        word):
+def test_bad_input_exits_2_with_one_line_naming_it_and_writes_nothing(place, capsys, argv, word):
     code = main(place(argv))
     captured = capsys.readouterr()
     _assert_clean_refusal(code, captured.out, captured.err, word, place.tmp)
@@ -246,8 +359,12 @@ def test_bad_input_exits_2_with_one_line_naming_it_and_writes_nothing(place, cap
 @pytest.mark.parametrize("row", SUBPROCESS_ROWS)
 def test_bad_input_in_a_real_process_prints_no_traceback(place, row):
     _, argv, word = next(r for r in ROWS if r[0] == row)
-    res = subprocess.run([sys.executable, "-m", "rollerworm.cli", *place(argv)],
-                         capture_output=True, text=True, timeout=120)
+    res = subprocess.run(
+        [sys.executable, "-m", "rollerworm.cli", *place(argv)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     _assert_clean_refusal(res.returncode, res.stdout, res.stderr, word, place.tmp)
 
 

@@ -7,10 +7,10 @@ import math
 
 import numpy as np
 import pytest
+from cad_samples import SAMPLES_DIR
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cli import main
-from cad_samples import SAMPLES_DIR
 
 SAMPLE = str(SAMPLES_DIR / "paper-a75-z20.toml")
 
@@ -22,17 +22,29 @@ def build_dir(sample_build):
 
 def test_build_writes_every_file_and_no_temporaries(build_dir):
     names = {p.name for p in build_dir.iterdir()}
-    assert names == {"worm.step", "wheel.step", "assembly.step", "worm.stl", "wheel.stl",
-                     "roller.stl", "pin.stl", "worm.3mf", "wheel.3mf", "assembly.3mf", "assembly.glb", "preview.png",
-                     "report.json"}
+    assert names == {
+        "worm.step",
+        "wheel.step",
+        "assembly.step",
+        "worm.stl",
+        "wheel.stl",
+        "roller.stl",
+        "pin.stl",
+        "worm.3mf",
+        "wheel.3mf",
+        "assembly.3mf",
+        "assembly.glb",
+        "preview.png",
+        "report.json",
+    }
     assert set(json.loads((build_dir / "report.json").read_text())["files"]) == names
     assert all(p.stat().st_size > 0 for p in build_dir.iterdir())
 
 
 def test_report_holds_design_summary_and_measured_figures(build_dir):
+    from rollerworm.geometry.params import load_params
     from rollerworm.geometry.rules import resolve
     from rollerworm.geometry.summary import describe
-    from rollerworm.geometry.params import load_params
 
     report = json.loads((build_dir / "report.json").read_text())
     summary = describe(resolve(load_params(SAMPLE)))
@@ -69,9 +81,14 @@ def test_unwritable_out_is_a_one_line_error(tmp_path, capsys):
     assert len(err) == 1 and "--out" in err[0]
 
 
-@pytest.mark.parametrize("args, word", [(["--set", "roller_radius=-1"], "roller_radius"),
-                                        (["--formats", "step,obj"], "--formats"),
-                                        (["--stl-tolerance", "0"], "--stl-tolerance")])
+@pytest.mark.parametrize(
+    "args, word",
+    [
+        (["--set", "roller_radius=-1"], "roller_radius"),
+        (["--formats", "step,obj"], "--formats"),
+        (["--stl-tolerance", "0"], "--stl-tolerance"),
+    ],
+)
 def test_bad_input_fails_before_anything_is_written(tmp_path, capsys, args, word):
     out = tmp_path / "out"
     assert main(["build", SAMPLE, "--out", str(out), "--quiet", *args]) == 2
@@ -157,15 +174,19 @@ def test_every_stl_lies_on_the_build_plate_flat_face_down(build_dir):
     d = resolve(load_params(SAMPLE))
     w = WheelLayout.of(d)
     report = json.loads((build_dir / "report.json").read_text())
-    assert report["print_parts"] == {"worm.stl": 1, "wheel.stl": 1, "roller.stl": 20,
-                                     "pin.stl": 20}
+    assert report["print_parts"] == {"worm.stl": 1, "wheel.stl": 1, "roller.stl": 20, "pin.stl": 20}
     # the face on the plate, analytic: disk front face minus the pin holes, roller ring, pin
-    plate = {"wheel.stl": math.pi * (w.outer_radius ** 2 - w.bore_radius ** 2
-                                     - w.z2 * w.pin_radius ** 2),
-             "roller.stl": math.pi * (w.R ** 2 - w.pin_radius ** 2),
-             "pin.stl": math.pi * w.pin_radius ** 2}
-    heights = {"worm.stl": d.worm_length, "wheel.stl": 2 * w.thickness,
-               "roller.stl": w.u_max - w.u_min, "pin.stl": w.back - w.u_min}
+    plate = {
+        "wheel.stl": math.pi * (w.outer_radius**2 - w.bore_radius**2 - w.z2 * w.pin_radius**2),
+        "roller.stl": math.pi * (w.R**2 - w.pin_radius**2),
+        "pin.stl": math.pi * w.pin_radius**2,
+    }
+    heights = {
+        "worm.stl": d.worm_length,
+        "wheel.stl": 2 * w.thickness,
+        "roller.stl": w.u_max - w.u_min,
+        "pin.stl": w.back - w.u_min,
+    }
     for name, height in heights.items():
         mesh = trimesh.load(build_dir / name)
         assert mesh.is_watertight and mesh.volume > 0, name
@@ -176,15 +197,14 @@ def test_every_stl_lies_on_the_build_plate_flat_face_down(build_dir):
         if name in plate:  # polygons inscribed in the circles: area within the chord error
             assert area == pytest.approx(plate[name], rel=2e-3), name
         else:  # the worm's end face: the blank's face inside the chamfer, less the grooves
-            assert 0.3 * math.pi * d.tip_radius ** 2 < area < math.pi * d.tip_radius ** 2
+            assert 0.3 * math.pi * d.tip_radius**2 < area < math.pi * d.tip_radius**2
     # the disk lies on the face the rollers stand on: its hub points up
     disk = trimesh.load(build_dir / "wheel.stl")
-    assert plate_area(disk.vertices, disk.faces) > 4 * math.pi * w.hub_radius ** 2
+    assert plate_area(disk.vertices, disk.faces) > 4 * math.pi * w.hub_radius**2
 
 
 @pytest.mark.proof  # a whole build (~8 s)
-def test_build_exits_1_and_keeps_its_files_when_the_worm_audit_fails(tmp_path, monkeypatch,
-                                                                     capsys):
+def test_build_exits_1_and_keeps_its_files_when_the_worm_audit_fails(tmp_path, monkeypatch, capsys):
     # the real audit with a flank bound below the worm's measured deviation (~1e-6 mm)
     monkeypatch.setattr("rollerworm.cad.audit.MAX_DEVIATION_MM", 1e-12)
     out = tmp_path / "out"

@@ -9,19 +9,20 @@ from __future__ import annotations
 
 import math
 import os
+from dataclasses import replace
 
 import numpy as np
-from dataclasses import replace
 import pytest
-
-from rollerworm.cad import surfaces as sf
 from cad_samples import SAMPLES_DIR, built
 from test_startup import _probe
+
+from rollerworm.cad import surfaces as sf
 
 SAMPLE = str(SAMPLES_DIR / "paper-a75-z20.toml")
 
 
 # --- STEP assemblies without cadquery --------------------------------------------------------
+
 
 def _step_tree(path):
     """Every product and instance of a STEP file as read by OCCT's XCAF reader: nested tuples
@@ -32,9 +33,9 @@ def _step_tree(path):
     from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
     from OCP.TDF import TDF_Label, TDF_LabelSequence
     from OCP.XCAFDoc import XCAFDoc_ColorType
+    from test_files import _free_labels, _xcaf
 
     from rollerworm.cad.step_io import label_name
-    from test_files import _free_labels, _xcaf
 
     doc, tool, colours = _xcaf(path)
 
@@ -45,21 +46,26 @@ def _step_tree(path):
         else:
             product = label
         colour = Quantity_Color()
-        rgb = (tuple(round(c, 6) for c in colour.Values(Quantity_TypeOfColor.Quantity_TOC_sRGB))
-               if colours.GetColor_s(product, XCAFDoc_ColorType.XCAFDoc_ColorSurf, colour)
-               else None)
+        rgb = (
+            tuple(round(c, 6) for c in colour.Values(Quantity_TypeOfColor.Quantity_TOC_sRGB))
+            if colours.GetColor_s(product, XCAFDoc_ColorType.XCAFDoc_ColorSurf, colour)
+            else None
+        )
         if tool.IsAssembly_s(product):
             seq = TDF_LabelSequence()
             tool.GetComponents_s(product, seq, False)
-            body = tuple(node(seq.Value(i), tool.GetLocation_s(seq.Value(i)).Transformation())
-                         for i in range(1, seq.Length() + 1))
+            body = tuple(
+                node(seq.Value(i), tool.GetLocation_s(seq.Value(i)).Transformation())
+                for i in range(1, seq.Length() + 1)
+            )
         else:  # the solid's faces and bounding box, mm: cheaper than its volume, as telling
             shape = tool.GetShape_s(product)
             box = Bnd_Box()
             BRepBndLib.Add_s(shape, box)
             body = (sf.face_count(shape), tuple(round(x, 6) + 0.0 for x in box.Get()))
-        where = tuple(round(placement.Value(i, j), 9) + 0.0 for i in range(1, 4)
-                      for j in range(1, 5))
+        where = tuple(
+            round(placement.Value(i, j), 9) + 0.0 for i in range(1, 4) for j in range(1, 5)
+        )
         return label_name(label), label_name(product), rgb, where, body
 
     from OCP.gp import gp_Trsf
@@ -99,30 +105,54 @@ def test_assembly_step_reads_back_as_cadquerys_own_writer_gives_it(which, tmp_pa
 
 # --- GLB without trimesh ---------------------------------------------------------------------
 
+
 def _parts():
     from rollerworm.pipelines.build import mesh_part
 
     box_v = np.array([[x, y, z] for x in (0, 1) for y in (0, 2) for z in (0, 3)], float)
-    box_t = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
-                      [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
+    box_t = np.array(
+        [
+            [0, 1, 3],
+            [0, 3, 2],
+            [4, 6, 7],
+            [4, 7, 5],
+            [0, 4, 5],
+            [0, 5, 1],
+            [2, 3, 7],
+            [2, 7, 6],
+            [0, 2, 6],
+            [0, 6, 4],
+            [1, 5, 7],
+            [1, 7, 3],
+        ]
+    )
     q = np.linalg.qr(np.random.default_rng(3).normal(size=(3, 3)))[0]
     turn = np.eye(4)  # a proper rotation and a translation
     turn[:3, :3] = q * np.sign(np.linalg.det(q))
     turn[:3, 3] = [75.0, 1.5, -2.0]
-    return [mesh_part("worm", box_v * 10 + 0.123456789, box_t),
-            replace(mesh_part("roller_01", box_v + 5, box_t), placement=turn),
-            replace(mesh_part("roller_02", box_v - 5, box_t), placement=turn @ turn),
-            replace(mesh_part("disk", box_v * 3, box_t), placement=turn @ turn @ turn)]
+    return [
+        mesh_part("worm", box_v * 10 + 0.123456789, box_t),
+        replace(mesh_part("roller_01", box_v + 5, box_t), placement=turn),
+        replace(mesh_part("roller_02", box_v - 5, box_t), placement=turn @ turn),
+        replace(mesh_part("disk", box_v * 3, box_t), placement=turn @ turn @ turn),
+    ]
 
 
 def _scene(path):
     import trimesh
 
     scene = trimesh.load(path)
-    return {node: (scene.graph[node][0], scene.geometry[g].vertices, scene.geometry[g].faces,
-                   scene.geometry[g].visual.material.name,
-                   tuple(scene.geometry[g].visual.material.baseColorFactor))
-            for node in scene.graph.nodes_geometry for g in [scene.graph[node][1]]}
+    return {
+        node: (
+            scene.graph[node][0],
+            scene.geometry[g].vertices,
+            scene.geometry[g].faces,
+            scene.geometry[g].visual.material.name,
+            tuple(scene.geometry[g].visual.material.baseColorFactor),
+        )
+        for node in scene.graph.nodes_geometry
+        for g in [scene.graph[node][1]]
+    }
 
 
 def test_glb_reads_back_with_trimesh_exactly_as_trimeshs_own_writer_gives_it(tmp_path):
@@ -143,12 +173,25 @@ def test_glb_reads_back_with_trimesh_exactly_as_trimeshs_own_writer_gives_it(tmp
     scene.graph.update(frame_from=scene.graph.base_frame, frame_to="drive", matrix=_GLTF_Y_UP)
     for part in parts:
         rgb = part_colour(part.name).GetRGB().Values(Quantity_TypeOfColor.Quantity_TOC_RGB)
-        material = PBRMaterial(name=part_kind(part.name), metallicFactor=0.3,
-                               roughnessFactor=0.5, baseColorFactor=[*rgb, 1.0])
-        mesh = trimesh.Trimesh(part.vertices.astype(np.float32), part.triangles, process=False,
-                               visual=TextureVisuals(material=material))
-        scene.add_geometry(mesh, node_name=part.name, geom_name=part.name,
-                           parent_node_name="drive", transform=part.placement)
+        material = PBRMaterial(
+            name=part_kind(part.name),
+            metallicFactor=0.3,
+            roughnessFactor=0.5,
+            baseColorFactor=[*rgb, 1.0],
+        )
+        mesh = trimesh.Trimesh(
+            part.vertices.astype(np.float32),
+            part.triangles,
+            process=False,
+            visual=TextureVisuals(material=material),
+        )
+        scene.add_geometry(
+            mesh,
+            node_name=part.name,
+            geom_name=part.name,
+            parent_node_name="drive",
+            transform=part.placement,
+        )
     (tmp_path / "theirs.glb").write_bytes(scene.export(file_type="glb"))
     ours, theirs = _scene(tmp_path / "ours.glb"), _scene(tmp_path / "theirs.glb")
     assert sorted(ours) == sorted(theirs) == sorted(p.name for p in parts)
@@ -163,6 +206,7 @@ def test_glb_reads_back_with_trimesh_exactly_as_trimeshs_own_writer_gives_it(tmp
 
 # --- the audit's distances --------------------------------------------------------------------
 
+
 def test_face_distances_equal_occts_exact_distances():
     """distances_to_faces (one projector and classifier per face) against
     BRepExtrema_DistShapeShape point by point: analytic flank points, points pushed 0.02 mm
@@ -170,11 +214,10 @@ def test_face_distances_equal_occts_exact_distances():
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
     from OCP.BRepExtrema import BRepExtrema_DistShapeShape
     from OCP.gp import gp_Pnt
+    from OCP.TopAbs import TopAbs_SHELL
 
     from rollerworm.cad.audit import distances_to_faces
     from rollerworm.geometry.flank_samples import random_flank_points
-
-    from OCP.TopAbs import TopAbs_SHELL
 
     d, model = built("paper-a75-z20")
     worm = model.worm_solid.shape
@@ -183,12 +226,17 @@ def test_face_distances_equal_occts_exact_distances():
     off = pts + 0.02 * np.random.default_rng(1).normal(size=pts.shape) / math.sqrt(3)
     beyond = np.array([[0.0, 0.0, d.worm_length / 2 + 0.7], [d.tip_radius + 0.01, 0, 0]])
     points = np.concatenate([pts, off, beyond])
-    exact = [BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, p)))
-                                        .Vertex(), shell).Value() for p in points]
+    exact = [
+        BRepExtrema_DistShapeShape(
+            BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, p))).Vertex(), shell
+        ).Value()
+        for p in points
+    ]
     assert distances_to_faces(worm, points) == pytest.approx(exact, abs=1e-9)
 
 
 # --- the wheel meshed once per part kind ------------------------------------------------------
+
 
 def test_turned_roller_and_pin_meshes_lie_on_their_own_solids():
     """Every vertex of the turned copies of roller 1's and pin 1's mesh lies on the B-rep of
@@ -207,9 +255,12 @@ def test_turned_roller_and_pin_meshes_lie_on_their_own_solids():
     assert [m[0] for m in meshes] == list(shapes)
     for name in ("roller_07", "pin_13", "disk"):
         _, v, t = next(m for m in meshes if m[0] == name)
-        worst = max(BRepExtrema_DistShapeShape(BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, p)))
-                                               .Vertex(), shapes[name]).Value()
-                    for p in v[::max(1, len(v) // 40)])
+        worst = max(
+            BRepExtrema_DistShapeShape(
+                BRepBuilderAPI_MakeVertex(gp_Pnt(*map(float, p))).Vertex(), shapes[name]
+            ).Value()
+            for p in v[:: max(1, len(v) // 40)]
+        )
         # a wrong turn would put them millimetres off
         assert worst < 2 * np.spacing(np.float32(np.abs(v).max())), name
         # a closed mesh within 0.01 mm of the faces: volume within 0.01 mm x area
@@ -217,6 +268,7 @@ def test_turned_roller_and_pin_meshes_lie_on_their_own_solids():
 
 
 # --- the multi-start cut ----------------------------------------------------------------------
+
 
 @pytest.mark.proof
 def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start():
@@ -226,11 +278,12 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
     from rollerworm.geometry.groove import sample_groove
 
     d, model = built("z1-2")
-    (z_range, offsets), = d.sections()
+    ((z_range, offsets),) = d.sections()
     shell = sf.sew_solid(cw.groove_faces(sample_groove(d, offsets, z_range)))
     tools = [shell] + [sf.rotated_z(shell, 2 * math.pi * k / d.z1) for k in range(1, d.z1)]
-    blank = sf.revolved(sf.tube_profile(d.tip_radius, cw._turned_bore(d), *z_range,
-                                        d.params.worm_chamfer))
+    blank = sf.revolved(
+        sf.tube_profile(d.tip_radius, cw._turned_bore(d), *z_range, d.params.worm_chamfer)
+    )
     old = sf.single_solid(sf.boolean("cut", [blank], tools), "old")
     new = model.worm_solid.shape
     assert sf.face_count(new) == sf.face_count(old)
@@ -247,9 +300,19 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     from rollerworm.geometry.params import params_from_mapping
     from rollerworm.geometry.rules import resolve
 
-    design = resolve(params_from_mapping(dict(
-        centre_distance=131.174, worm_starts=3, roller_count=32, roller_radius=9.774,
-        throat_coefficient=0.153, hand="left", layout="single")))
+    design = resolve(
+        params_from_mapping(
+            dict(
+                centre_distance=131.174,
+                worm_starts=3,
+                roller_count=32,
+                roller_radius=9.774,
+                throat_coefficient=0.153,
+                hand="left",
+                layout="single",
+            )
+        )
+    )
     shape = build_worm(design).shape
     assert is_valid(shape) and sf.face_count(shape) == 59
     audit = audit_worm(design, shape, flank_points=100, stl_tolerance=0.05)
@@ -258,9 +321,10 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
 
 # --- the forked writer ------------------------------------------------------------------------
 
+
 def test_forked_work_returns_its_result_and_raises_its_error_in_the_parent():
-    from rollerworm.parallel import fork
     from rollerworm.export.atomic import OutputError
+    from rollerworm.parallel import fork
 
     def fails():
         raise OutputError("cannot write x.step: No space left on device")
@@ -272,12 +336,12 @@ def test_forked_work_returns_its_result_and_raises_its_error_in_the_parent():
 
 
 @pytest.mark.proof  # a whole build: CI runs it with the proofs
-def test_a_failing_step_file_of_the_child_removes_every_file_of_the_build(tmp_path,
-                                                                            monkeypatch):
+def test_a_failing_step_file_of_the_child_removes_every_file_of_the_build(tmp_path, monkeypatch):
     """The STEP files are written in the forked child: its failure is the build's, one line,
     exit 1, and the mesh files the parent wrote meanwhile are removed too."""
-    from rollerworm.cli import main
     from test_files import _fake_step_writer
+
+    from rollerworm.cli import main
 
     _fake_step_writer(monkeypatch, status_ok=False, cut=0.6)
     out = tmp_path / "out"
@@ -294,6 +358,8 @@ def test_build_and_check_load_neither_cadquery_nor_trimesh(tmp_path):
     assert heavy["code"] == 0
     assert not {"cadquery", "trimesh", "vtk", "matplotlib"} & set(heavy["heavy"]), heavy
     assert (tmp_path / "preview.png").stat().st_size > 0
-    heavy = _probe(["check", SAMPLE, "--worm", str(tmp_path / "worm.step"), "--steps", "2",
-                    "--quiet"], timeout=900)
+    heavy = _probe(
+        ["check", SAMPLE, "--worm", str(tmp_path / "worm.step"), "--steps", "2", "--quiet"],
+        timeout=900,
+    )
     assert heavy["code"] == 0 and not {"cadquery", "trimesh", "vtk"} & set(heavy["heavy"])

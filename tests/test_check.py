@@ -20,14 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cad_samples import SAMPLES_DIR, worm_of
 
-from rollerworm.cli import main
 from rollerworm.checker.cycle import ARCSEC, DEFAULT_TOLERANCE, check
-from rollerworm.geometry.rules import resolve
+from rollerworm.cli import main
 from rollerworm.geometry.meshing import working_zone
 from rollerworm.geometry.params import load_params
-
-from cad_samples import SAMPLES_DIR, worm_of
+from rollerworm.geometry.rules import resolve
 
 SAMPLE = SAMPLES_DIR / "paper-a75-z20.toml"
 SPLIT = SAMPLES_DIR / "split.toml"
@@ -78,8 +77,12 @@ def _arms(design):
     """a |sin theta| over the active working zone of both flanks, mm."""
     zone = working_zone(design, n_phi2=181, n_u=31)
     uu, pp = np.meshgrid(zone.u, zone.phi2)
-    return np.concatenate([design.a * np.abs(np.sin(design.envelope.theta(uu, pp, f)))[zone.active[f]]
-                           for f in ("A", "B")])
+    return np.concatenate(
+        [
+            design.a * np.abs(np.sin(design.envelope.theta(uu, pp, f)))[zone.active[f]]
+            for f in ("A", "B")
+        ]
+    )
 
 
 def test_sample_worm_passes_with_backlash_under_default_limit(mesh_for):
@@ -88,8 +91,9 @@ def test_sample_worm_passes_with_backlash_under_default_limit(mesh_for):
     assert result.passed, result.failures()
     assert result.backlash_arcsec < result.max_backlash_arcsec
     # default limit is 2 tol / (a s_min), recomputed here from the zone's moment arms
-    assert result.max_backlash_arcsec == pytest.approx(2 * TOL / _arms(design).min() / ARCSEC,
-                                                       rel=0.02)
+    assert result.max_backlash_arcsec == pytest.approx(
+        2 * TOL / _arms(design).min() / ARCSEC, rel=0.02
+    )
     assert result.penetration_mm <= TOL and result.volume_mm3 == 0.0
     # the paper's sample has 4-5 rollers in mesh, both flanks engaged at every step
     assert set(result.rollers_in_contact) <= {3, 4, 5, 6}
@@ -126,8 +130,17 @@ def test_wrong_centre_distance_fails_as_interference(mesh_for):
     for f in ("A", "B"):
         # roller normal at the contact, fixed frame (phi1 = 0: S1 = Sn)
         n = design.envelope.vector_to_worm(
-            np.stack([np.cos(design.envelope.theta(uu, pp, f)),
-                      np.sin(design.envelope.theta(uu, pp, f)), 0 * uu], -1), 0.0, pp)
+            np.stack(
+                [
+                    np.cos(design.envelope.theta(uu, pp, f)),
+                    np.sin(design.envelope.theta(uu, pp, f)),
+                    0 * uu,
+                ],
+                -1,
+            ),
+            0.0,
+            pp,
+        )
         d = da * ((1 - np.cos(pp)) * n[..., 0] + np.sin(pp) * n[..., 2])
         shift.append(d[zone.active[f]])
     expected = np.concatenate(shift).max()
@@ -140,7 +153,11 @@ def test_wheel_phase_error_fails_as_interference_by_the_moment_arm(mesh_for):
     result = check(design, mesh_for(SAMPLE), steps=STEPS, tolerance=TOL, phase_error_arcsec=phase)
     assert result.interference and not result.passed
     arms = _arms(design)
-    assert arms.min() * phase * ARCSEC - TOL <= result.penetration_mm <= arms.max() * phase * ARCSEC + TOL
+    assert (
+        arms.min() * phase * ARCSEC - TOL
+        <= result.penetration_mm
+        <= arms.max() * phase * ARCSEC + TOL
+    )
 
 
 def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_for):
@@ -157,19 +174,59 @@ def test_cli_exit_codes_and_json(worm_for, capsys):
 
     from rollerworm.contact.errors import AssemblyErrors
 
-    ok = main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3",
-               "--tolerance", str(TOL), "--json", "--quiet"])
+    ok = main(
+        [
+            "check",
+            str(SAMPLE),
+            "--worm",
+            str(worm_for(SAMPLE)),
+            "--steps",
+            "3",
+            "--tolerance",
+            str(TOL),
+            "--json",
+            "--quiet",
+        ]
+    )
     data = json.loads(capsys.readouterr().out)
     assert ok == 0 and data["passed"] and len(data["steps"]) == 3
     names = AssemblyErrors.names()
     assert data["assembly_errors"] == dict.fromkeys(names, 0.0)  # nominal, every name listed
-    main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3", "--tolerance",
-          str(TOL), "--json", "--quiet", "--error", "centre_distance=0.02", "--error",
-          "shaft_angle=-2"])
+    main(
+        [
+            "check",
+            str(SAMPLE),
+            "--worm",
+            str(worm_for(SAMPLE)),
+            "--steps",
+            "3",
+            "--tolerance",
+            str(TOL),
+            "--json",
+            "--quiet",
+            "--error",
+            "centre_distance=0.02",
+            "--error",
+            "shaft_angle=-2",
+        ]
+    )
     applied = json.loads(capsys.readouterr().out)["assembly_errors"]
     assert applied == dict.fromkeys(names, 0.0) | {"centre_distance": 0.02, "shaft_angle": -2.0}
-    bad = main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE)), "--steps", "3",
-                "--tolerance", str(TOL), "--phase-error-arcsec", "200", "--quiet"])
+    bad = main(
+        [
+            "check",
+            str(SAMPLE),
+            "--worm",
+            str(worm_for(SAMPLE)),
+            "--steps",
+            "3",
+            "--tolerance",
+            str(TOL),
+            "--phase-error-arcsec",
+            "200",
+            "--quiet",
+        ]
+    )
     err = capsys.readouterr().err
     assert bad == 1 and "penetration" in err and "roller" in err and "step" in err
     assert main(["check", str(SAMPLE), "--worm", "missing.stl"]) == 2
@@ -198,8 +255,12 @@ def test_step_worm_is_tessellated_within_half_the_tolerance(worm_for):
 def test_small_drive_worm_clears_its_rollers_over_the_cycle(mesh_for):
     # a = 40, R = 2.27: before the length rule counted the roller-end undercut, this worm was
     # 42.9 mm long and its roller ends penetrated it by 0.26 mm at phi2 ~ 31 deg
-    keys = ("centre_distance=40.0", "roller_count=15", "roller_radius=2.27",
-            "throat_coefficient=0.1")
+    keys = (
+        "centre_distance=40.0",
+        "roller_count=15",
+        "roller_radius=2.27",
+        "throat_coefficient=0.1",
+    )
     result = check(_design(SAMPLE, *keys), mesh_for(SAMPLE, *keys), steps=24)
     assert result.passed, result.failures()
     assert result.penetration_mm < 1e-4 and result.volume_mm3 == 0.0
@@ -221,8 +282,8 @@ def _cad_rollers(design, phi1):
     """CAD roller name -> (centre, unit axis) of the built wheel placed at worm angle ``phi1``
     by the CAD assembly (frame Sn, as in test_wheel_assembly)."""
     from OCP.BRepGProp import BRepGProp
-    from OCP.GProp import GProp_GProps
     from OCP.gp import gp_Dir
+    from OCP.GProp import GProp_GProps
 
     from rollerworm.cad.assembly import wheel_placement
     from rollerworm.cad.wheel import build_wheel
@@ -298,24 +359,61 @@ def test_analysis_csv_roller_is_the_cad_roller_the_contact_line_lies_on(tmp_path
 
 def test_cli_prints_no_placeholder_for_what_does_not_occur(worm_for, capsys):
     # a groove 0.05 mm wider: no worm vertex enters a part, no part meets the worm
-    assert main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE, "roller_radius=7.05")),
-                 "--steps", "3", "--tolerance", str(TOL)]) == 1
+    assert (
+        main(
+            [
+                "check",
+                str(SAMPLE),
+                "--worm",
+                str(worm_for(SAMPLE, "roller_radius=7.05")),
+                "--steps",
+                "3",
+                "--tolerance",
+                str(TOL),
+            ]
+        )
+        == 1
+    )
     out = capsys.readouterr().out
     assert "max penetration         none (no worm vertex inside a part)" in out
     assert "max intersection volume none (no part meets the worm)" in out
     assert "roller 0" not in out and "step 0" not in out.split("max backlash")[0]
     import json
 
-    main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE, "roller_radius=7.05")),
-          "--steps", "3", "--tolerance", str(TOL), "--json"])
+    main(
+        [
+            "check",
+            str(SAMPLE),
+            "--worm",
+            str(worm_for(SAMPLE, "roller_radius=7.05")),
+            "--steps",
+            "3",
+            "--tolerance",
+            str(TOL),
+            "--json",
+        ]
+    )
     data = json.loads(capsys.readouterr().out)
     assert data["worst_penetration"] is None and data["worst_volume"] is None
     assert 1 <= data["worst_backlash"]["roller"] <= 20
 
 
 def test_negative_backlash_is_explained_as_no_free_position(worm_for, capsys):
-    assert main(["check", str(SAMPLE), "--worm", str(worm_for(SAMPLE, "roller_radius=6.97")),
-                 "--steps", "3", "--tolerance", str(TOL)]) == 1
+    assert (
+        main(
+            [
+                "check",
+                str(SAMPLE),
+                "--worm",
+                str(worm_for(SAMPLE, "roller_radius=6.97")),
+                "--steps",
+                "3",
+                "--tolerance",
+                str(TOL),
+            ]
+        )
+        == 1
+    )
     cap = capsys.readouterr()
     line = next(x for x in cap.out.splitlines() if x.startswith("max backlash"))
     # the worm enters every roller in mesh by 0.03 mm: the play is an overlap of
@@ -334,18 +432,23 @@ def test_worm_of_the_wrong_hand_gets_a_hint(worm_for, mesh_for, capsys):
     # the sample's right-hand worm against the left-hand drive, and the converse
     assert main(["check", str(LEFT), "--worm", str(worm_for(SAMPLE)), "--steps", "3"]) == 1
     err = capsys.readouterr().err
-    assert ("hint: the worm looks right-handed: the design says left; check `hand`" in err)
+    assert "hint: the worm looks right-handed: the design says left; check `hand`" in err
     result = check(_design(SAMPLE), mesh_for(LEFT), steps=3)
     assert result.interference
     assert result.hint == "the worm looks left-handed: the design says right; check `hand`"
     assert check(_design(LEFT), mesh_for(LEFT), steps=3).hint == ""
 
 
-@pytest.mark.parametrize("config,overrides,phase", [
-    (SAMPLE, ("roller_radius=6.97",), 0.0),
-    pytest.param(LEFT, (), 200.0, marks=pytest.mark.proof)])
+@pytest.mark.parametrize(
+    "config,overrides,phase",
+    [
+        (SAMPLE, ("roller_radius=6.97",), 0.0),
+        pytest.param(LEFT, (), 200.0, marks=pytest.mark.proof),
+    ],
+)
 def test_interfering_worm_volumes_need_no_boolean_and_equal_the_booleans(
-        mesh_for, config, overrides, phase):
+    mesh_for, config, overrides, phase
+):
     """The clipped-triangle volumes equal manifold3d's booleans of the same shrunk parts."""
     design = _design(config)
     worm = mesh_for(config, *overrides)
@@ -354,10 +457,13 @@ def test_interfering_worm_volumes_need_no_boolean_and_equal_the_booleans(
     assert fast.interference and fast.volume_mm3 > 1e-3
     assert fast.boolean_parts.sum() == 0 and fast.clipped_parts.sum() >= 4 * 3
     for kind in ref.step_volume_mm3:
-        assert np.allclose(fast.step_volume_mm3[kind], ref.step_volume_mm3[kind],
-                           rtol=1e-9, atol=1e-12)
-    assert (fast.worst_volume.step, fast.worst_volume.roller) == (ref.worst_volume.step,
-                                                                  ref.worst_volume.roller)
+        assert np.allclose(
+            fast.step_volume_mm3[kind], ref.step_volume_mm3[kind], rtol=1e-9, atol=1e-12
+        )
+    assert (fast.worst_volume.step, fast.worst_volume.roller) == (
+        ref.worst_volume.step,
+        ref.worst_volume.roller,
+    )
 
 
 def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, monkeypatch):
@@ -377,8 +483,15 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps + 1)
     serial = check(design, worm, steps=steps, tolerance=TOL)
     assert split.volume_mm3 > 0 and split.penetration_mm > TOL
-    for name in ("upper_arcsec", "lower_arcsec", "rollers_in_contact", "flank_contacts",
-                 "rollers_tested", "boolean_parts", "clipped_parts"):
+    for name in (
+        "upper_arcsec",
+        "lower_arcsec",
+        "rollers_in_contact",
+        "flank_contacts",
+        "rollers_tested",
+        "boolean_parts",
+        "clipped_parts",
+    ):
         assert np.array_equal(getattr(split, name), getattr(serial, name)), name
     for kind in serial.step_volume_mm3:
         assert np.array_equal(split.step_volume_mm3[kind], serial.step_volume_mm3[kind])
@@ -411,12 +524,15 @@ def test_the_second_process_is_switched_off_by_argument_and_environment(mesh_for
     assert len(forked) == 2
 
 
-@pytest.mark.parametrize("kwargs, env, message", [
-    ({"processes": 3}, None, "processes 3 must be 1 or 2"),
-    ({}, "4", "ROLLERWORM_PROCESSES '4' must be 1 or 2"),
-    ({"steps": 0}, None, "steps 0 is out of range [1, 100000]"),
-    ({"tolerance": 0.0}, None, "tolerance 0.0 mm is out of range (0, 10]"),
-])
+@pytest.mark.parametrize(
+    "kwargs, env, message",
+    [
+        ({"processes": 3}, None, "processes 3 must be 1 or 2"),
+        ({}, "4", "ROLLERWORM_PROCESSES '4' must be 1 or 2"),
+        ({"steps": 0}, None, "steps 0 is out of range [1, 100000]"),
+        ({"tolerance": 0.0}, None, "tolerance 0.0 mm is out of range (0, 10]"),
+    ],
+)
 def test_check_names_its_python_argument(kwargs, env, message, monkeypatch):
     from rollerworm.geometry.errors import ArgumentError
 

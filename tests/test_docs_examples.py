@@ -21,8 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _load_script():
-    spec = importlib.util.spec_from_file_location("docs_examples",
-                                                  ROOT / "scripts" / "docs_examples.py")
+    spec = importlib.util.spec_from_file_location(
+        "docs_examples", ROOT / "scripts" / "docs_examples.py"
+    )
     module = importlib.util.module_from_spec(spec)
     sys.modules["docs_examples"] = module  # dataclasses look their module up there
     spec.loader.exec_module(module)
@@ -32,18 +33,22 @@ def _load_script():
 docs_examples = _load_script()
 
 
-@pytest.mark.parametrize("example", [
-    pytest.param(example, id=example.id, marks=[pytest.mark.proof] if example.proof else [])
-    for example in docs_examples.EXAMPLES
-])
+@pytest.mark.parametrize(
+    "example",
+    [
+        pytest.param(example, id=example.id, marks=[pytest.mark.proof] if example.proof else [])
+        for example in docs_examples.EXAMPLES
+    ],
+)
 def test_the_committed_output_is_what_the_command_prints(example):
     path = docs_examples.example_path(example)
     assert path.exists(), f"{path} missing: run python scripts/docs_examples.py {example.id}"
     fresh = docs_examples.run_example(example)
     problems = docs_examples.compare(path.read_text(), fresh)
-    assert not problems, (f"{path.name} no longer matches `{docs_examples.command_line(example)}` "
-                          f"(run python scripts/docs_examples.py {example.id}):\n"
-                          + "\n".join(problems))
+    assert not problems, (
+        f"{path.name} no longer matches `{docs_examples.command_line(example)}` "
+        f"(run python scripts/docs_examples.py {example.id}):\n" + "\n".join(problems)
+    )
 
 
 def test_a_changed_digit_is_found():
@@ -78,10 +83,14 @@ def test_words_must_match_and_blank_runs_do_not_count():
 
 def test_timings_and_ports_are_masked():
     mask = docs_examples.mask
-    assert mask("wrote 10 files to out/build in 10.6 s (worm 48764.9 mm^3)") == \
-        "wrote 10 files to out/build in <t> s (worm 48764.9 mm^3)"
-    assert mask("16 trials on 2 workers (tcp://127.0.0.1:42039)") == \
-        "16 trials on 2 workers (tcp://127.0.0.1:<port>)"
+    assert (
+        mask("wrote 10 files to out/build in 10.6 s (worm 48764.9 mm^3)")
+        == "wrote 10 files to out/build in <t> s (worm 48764.9 mm^3)"
+    )
+    assert (
+        mask("16 trials on 2 workers (tcp://127.0.0.1:42039)")
+        == "16 trials on 2 workers (tcp://127.0.0.1:<port>)"
+    )
 
 
 def test_every_page_includes_only_examples_that_exist_and_every_example_is_shown():

@@ -5,8 +5,12 @@ import pytest
 
 from rollerworm.geometry.envelope import Envelope
 
-DESIGNS = [Envelope(75, 1 / 20, 7), Envelope(110, 1 / 30, 9), Envelope(75, 2 / 40, 5),
-           Envelope(75, 1 / 20, 7, hand=-1)]
+DESIGNS = [
+    Envelope(75, 1 / 20, 7),
+    Envelope(110, 1 / 30, 9),
+    Envelope(75, 2 / 40, 5),
+    Envelope(75, 1 / 20, 7, hand=-1),
+]
 
 
 def _random_contacts(env, n=10_000, seed=0):
@@ -56,18 +60,24 @@ def test_closed_form_theta_solves_meshing_equation_17(env):
     u, phi2, _ = _random_contacts(env, seed=1)
     for flank in "AB":
         th = env.theta(u, phi2, flank)
-        phi = -u * np.cos(th) * np.cos(phi2) + u * np.sin(th) * np.sin(phi2) - env.a * env.i21 * np.sin(th)
+        phi = (
+            -u * np.cos(th) * np.cos(phi2)
+            + u * np.sin(th) * np.sin(phi2)
+            - env.a * env.i21 * np.sin(th)
+        )
         assert np.abs(phi).max() <= 1e-10
     # and it is the only solution besides theta + pi: eq. (17) is a sinusoid in theta
     grid = np.linspace(-np.pi, np.pi, 20001)
     phi = env.meshing_function(12.0, grid, 0.1)
     roots = grid[:-1][np.sign(phi[:-1]) != np.sign(phi[1:])]
-    expect = np.sort(np.mod([env.theta(12.0, 0.1, "A"), env.theta(12.0, 0.1, "B")] , 2 * np.pi))
+    expect = np.sort(np.mod([env.theta(12.0, 0.1, "A"), env.theta(12.0, 0.1, "B")], 2 * np.pi))
     assert np.allclose(np.sort(np.mod(roots, 2 * np.pi)), expect, atol=1e-3)
 
 
 def test_calibration_theta_is_107_35_deg():
-    assert np.degrees(Envelope(75, 1 / 20, 7).theta(12.0, 0.0, "A")) == pytest.approx(107.354, abs=1e-3)
+    assert np.degrees(Envelope(75, 1 / 20, 7).theta(12.0, 0.0, "A")) == pytest.approx(
+        107.354, abs=1e-3
+    )
 
 
 @pytest.mark.parametrize("env", DESIGNS)
@@ -77,7 +87,9 @@ def test_eq22_points_match_corrected_matrix_chain(env):
     p0 = env.roller_point(th, u)
     fast = env.to_worm(p0, phi1, phi2)
     for i in range(len(u)):
-        assert np.allclose(fast[i], _worm_point_by_matrices(env, p0[i], phi1[i], phi2[i]), atol=1e-9)
+        assert np.allclose(
+            fast[i], _worm_point_by_matrices(env, p0[i], phi1[i], phi2[i]), atol=1e-9
+        )
 
 
 @pytest.mark.parametrize("env", DESIGNS)
@@ -111,8 +123,12 @@ def test_analytic_flank_derivatives_match_finite_differences(env):
     h = 1e-6
     for flank in "AB":
         r_u, r_p = env.flank_derivatives(u, phi1, flank)
-        fd_u = (env.flank_points(u + h, phi1, flank) - env.flank_points(u - h, phi1, flank)) / (2 * h)
-        fd_p = (env.flank_points(u, phi1 + h, flank) - env.flank_points(u, phi1 - h, flank)) / (2 * h)
+        fd_u = (env.flank_points(u + h, phi1, flank) - env.flank_points(u - h, phi1, flank)) / (
+            2 * h
+        )
+        fd_p = (env.flank_points(u, phi1 + h, flank) - env.flank_points(u, phi1 - h, flank)) / (
+            2 * h
+        )
         assert np.abs(r_u - fd_u).max() <= 1e-6
         assert np.abs(r_p - fd_p).max() <= 1e-5 * max(1.0, np.abs(r_p).max())
 
@@ -120,7 +136,11 @@ def test_analytic_flank_derivatives_match_finite_differences(env):
 def test_meshing_function_equals_minus_normal_velocity():
     env = DESIGNS[0]
     rng = np.random.default_rng(5)
-    th, u, phi2 = rng.uniform(-np.pi, np.pi, 100), rng.uniform(5, 20, 100), rng.uniform(-0.7, 0.7, 100)
+    th, u, phi2 = (
+        rng.uniform(-np.pi, np.pi, 100),
+        rng.uniform(5, 20, 100),
+        rng.uniform(-0.7, 0.7, 100),
+    )
     n = env.vector_to_worm(env.roller_normal(th), phi2 / env.i21, phi2)
     v = env.relative_velocity(env.roller_point(th, u), phi2 / env.i21, phi2)
     assert np.allclose(np.einsum("ij,ij->i", n, v), -env.meshing_function(u, th, phi2), atol=1e-12)
@@ -138,7 +158,8 @@ def test_turning_about_the_axis_is_a_rotation_of_the_x_y_plane():
 
     p = np.array([[1.0, 0.0, 5.0], [0.0, 2.0, -1.0]])
     assert np.allclose(turned_about_axis(p, np.pi / 2), [[0.0, 1.0, 5.0], [-2.0, 0.0, -1.0]])
-    assert np.allclose(turned_about_axis(p, np.array([np.pi, -np.pi / 2])),
-                       [[-1.0, 0.0, 5.0], [2.0, 0.0, -1.0]])
+    assert np.allclose(
+        turned_about_axis(p, np.array([np.pi, -np.pi / 2])), [[-1.0, 0.0, 5.0], [2.0, 0.0, -1.0]]
+    )
     back = turned_about_axis(turned_about_axis(p, 0.7), -0.7)
     assert np.allclose(back, p, atol=1e-15)

@@ -5,10 +5,10 @@ from __future__ import annotations
 import base64
 import hashlib
 
+from conftest import SAMPLE
+
 from rollerworm.cad.environment import ocp_problem
 from rollerworm.cli import main
-
-from conftest import SAMPLE
 
 SO = "OCP/OCP.cpython-311-x86_64-linux-gnu.so"
 
@@ -31,8 +31,9 @@ def test_an_ocp_overwritten_by_the_novtk_wheel_is_named_with_its_repair(tmp_path
     (tmp_path / "OCP").mkdir()
     (tmp_path / SO).write_bytes(b"y" * 600)  # the no-VTK build unpacked last
     problem = ocp_problem([str(tmp_path)])
-    assert problem.startswith("the OCP of cadquery-ocp 7.9.3.1.1 was overwritten by "
-                              "cadquery-ocp-novtk 7.9.3.1.1")
+    assert problem.startswith(
+        "the OCP of cadquery-ocp 7.9.3.1.1 was overwritten by cadquery-ocp-novtk 7.9.3.1.1"
+    )
     assert "pip install --force-reinstall --no-deps cadquery-ocp==7.9.3.1.1" in problem
     assert "\n" not in problem
 

@@ -1,4 +1,4 @@
-"""The files of ``rollerworm build``: failed writes, 3MF and GLB contents, STEP names and colours."""
+"""The files of ``rollerworm build``: failed writes, 3MF and GLB contents, STEP names, colours."""
 
 from __future__ import annotations
 
@@ -8,15 +8,15 @@ import os
 import pathlib
 import shutil
 import subprocess
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 import pytest
+from cad_samples import SAMPLES_DIR, built
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cli import main
-from cad_samples import SAMPLES_DIR, built
 
 SAMPLE = str(SAMPLES_DIR / "paper-a75-z20.toml")
 PHI1 = 5.0  # deg: the assembly files place the worm and the wheel off their zero angles
@@ -25,8 +25,11 @@ NS = {"m": "http://schemas.microsoft.com/3dmanufacturing/core/2015/02"}
 
 def _part_names(z2: int) -> list[str]:
     width = max(2, len(str(z2)))
-    return (["disk"] + [f"roller_{j:0{width}d}" for j in range(1, z2 + 1)]
-            + [f"pin_{j:0{width}d}" for j in range(1, z2 + 1)])
+    return (
+        ["disk"]
+        + [f"roller_{j:0{width}d}" for j in range(1, z2 + 1)]
+        + [f"pin_{j:0{width}d}" for j in range(1, z2 + 1)]
+    )
 
 
 @pytest.fixture(scope="module")
@@ -35,6 +38,7 @@ def mesh_build(sample_build):
 
 
 # --- failed writes ----------------------------------------------------------------------
+
 
 def _fail_glb_half_written(monkeypatch):
     """Path.write_bytes of a GLB file writes half its data, then the disk is full (the PNG
@@ -45,7 +49,7 @@ def _fail_glb_half_written(monkeypatch):
         if self.suffix != ".glb":
             return write_bytes(self, data)
         with open(self, "wb") as fh:
-            fh.write(data[:len(data) // 2])
+            fh.write(data[: len(data) // 2])
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
 
     monkeypatch.setattr(pathlib.Path, "write_bytes", full_disk)
@@ -84,20 +88,25 @@ def _fake_step_writer(monkeypatch, status_ok: bool, cut: float):
         def Write(self, path):  # noqa: N802
             text = b"ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n" + b"#1=X();\n" * 100
             text += b"ENDSEC;\nEND-ISO-10303-21;\n"
-            pathlib.Path(path).write_bytes(text[:int(len(text) * cut)])
-            return (step_io.IFSelect_ReturnStatus.IFSelect_RetDone if status_ok
-                    else step_io.IFSelect_ReturnStatus.IFSelect_RetStop)
+            pathlib.Path(path).write_bytes(text[: int(len(text) * cut)])
+            return (
+                step_io.IFSelect_ReturnStatus.IFSelect_RetDone
+                if status_ok
+                else step_io.IFSelect_ReturnStatus.IFSelect_RetStop
+            )
 
     monkeypatch.setattr(step_io, "STEPCAFControl_Writer", Writer)
 
 
-@pytest.mark.parametrize("status_ok, cut, reason", [
-    (True, 0.6, "truncated"),   # reports success, stops mid-file: the trailer is missing
-    (True, 0.0, "truncated"),   # reports success, writes nothing
-    (False, 0.6, "failed"),     # reports failure
-])
-def test_step_writer_status_and_trailer_are_checked(tmp_path, monkeypatch, status_ok, cut,
-                                                    reason):
+@pytest.mark.parametrize(
+    "status_ok, cut, reason",
+    [
+        (True, 0.6, "truncated"),  # reports success, stops mid-file: the trailer is missing
+        (True, 0.0, "truncated"),  # reports success, writes nothing
+        (False, 0.6, "failed"),  # reports failure
+    ],
+)
+def test_step_writer_status_and_trailer_are_checked(tmp_path, monkeypatch, status_ok, cut, reason):
     import cadquery as cq
 
     from rollerworm.export.atomic import OutputError
@@ -119,13 +128,15 @@ def test_complete_step_file_passes_the_trailer_check(tmp_path, monkeypatch):
     write_step_shape(tmp_path / "box.step", cq.Solid.makeBox(1, 2, 3).wrapped, "box")
     assert step_complete(tmp_path / "box.step")
     data = (tmp_path / "box.step").read_bytes()
-    (tmp_path / "cut.step").write_bytes(data[:len(data) - 30])
+    (tmp_path / "cut.step").write_bytes(data[: len(data) - 30])
     assert not step_complete(tmp_path / "cut.step")
 
 
 @pytest.mark.proof  # a whole build into a small tmpfs (~13 s); the simulated one stays default
-@pytest.mark.skipif(os.geteuid() != 0 or shutil.which("mount") is None,
-                    reason="mounting a tmpfs needs root (CI runs as root)")
+@pytest.mark.skipif(
+    os.geteuid() != 0 or shutil.which("mount") is None,
+    reason="mounting a tmpfs needs root (CI runs as root)",
+)
 def test_build_on_a_real_full_filesystem(tmp_path, capsys):
     """A 2 MB tmpfs as ``--out``: the first STEP file (3.2 MB) does not fit."""
     mnt = tmp_path / "tiny"
@@ -143,6 +154,7 @@ def test_build_on_a_real_full_filesystem(tmp_path, capsys):
 
 # --- 3MF --------------------------------------------------------------------------------
 
+
 def _read_3mf(path):
     """{object name: (vertices, triangles, 4x4 placement)} and the model's unit."""
     with zipfile.ZipFile(path) as z:
@@ -151,8 +163,9 @@ def _read_3mf(path):
     objects = {}
     for obj in root.iterfind(".//m:resources/m:object", NS):
         v = np.array([[float(x.get(k)) for k in "xyz"] for x in obj.iterfind(".//m:vertex", NS)])
-        t = np.array([[int(x.get(k)) for k in ("v1", "v2", "v3")]
-                      for x in obj.iterfind(".//m:triangle", NS)])
+        t = np.array(
+            [[int(x.get(k)) for k in ("v1", "v2", "v3")] for x in obj.iterfind(".//m:triangle", NS)]
+        )
         objects[obj.get("id")] = (obj.get("name"), v, t)
     parts = {}
     for item in root.iterfind(".//m:build/m:item", NS):
@@ -175,8 +188,11 @@ def _closed_volume(v, t):
 
 def test_3mf_files_hold_every_part_named_in_mm_and_closed(mesh_build):
     d, model = built("paper-a75-z20")
-    expected = {"worm.3mf": ["worm"], "wheel.3mf": _part_names(d.z2),
-                "assembly.3mf": ["worm"] + _part_names(d.z2)}
+    expected = {
+        "worm.3mf": ["worm"],
+        "wheel.3mf": _part_names(d.z2),
+        "assembly.3mf": ["worm"] + _part_names(d.z2),
+    }
     shapes = dict(model.wheel_parts.named(), worm=model.worm_solid.shape)
     for file, names in expected.items():
         parts, unit = _read_3mf(mesh_build / file)
@@ -221,6 +237,7 @@ def test_3mf_is_read_by_lib3mf_in_strict_mode(mesh_build):
 
 
 # --- GLB --------------------------------------------------------------------------------
+
 
 def test_glb_has_one_closed_named_mesh_per_part_and_named_materials(mesh_build):
     import trimesh
@@ -267,6 +284,7 @@ def test_glb_places_the_parts_in_sn_with_z_up(mesh_build):
 
 # --- STEP names and colours ---------------------------------------------------------------
 
+
 def _xcaf(path):
     from OCP.IFSelect import IFSelect_ReturnStatus
     from OCP.STEPCAFControl import STEPCAFControl_Reader
@@ -282,8 +300,11 @@ def _xcaf(path):
     reader.SetColorMode(True)
     assert reader.ReadFile(str(path)) == IFSelect_ReturnStatus.IFSelect_RetDone
     assert reader.Transfer(doc)
-    return (doc, XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()),
-            XCAFDoc_DocumentTool.ColorTool_s(doc.Main()))
+    return (
+        doc,
+        XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()),
+        XCAFDoc_DocumentTool.ColorTool_s(doc.Main()),
+    )
 
 
 def _free_labels(tool):
@@ -310,7 +331,8 @@ def test_worm_step_is_one_named_coloured_product(tmp_path):
     colour = Quantity_Color()
     assert colours.GetColor_s(label, XCAFDoc_ColorType.XCAFDoc_ColorSurf, colour)
     assert colour.Values(Quantity_TypeOfColor.Quantity_TOC_sRGB) == pytest.approx(
-        COLOURS["worm"], abs=1e-6)
+        COLOURS["worm"], abs=1e-6
+    )
 
 
 def test_assembly_step_names_every_instance(tmp_path):
@@ -325,9 +347,12 @@ def test_assembly_step_names_every_instance(tmp_path):
     (top,) = _free_labels(tool)
     instances = TDF_LabelSequence()
     tool.GetComponents_s(top, instances, False)
-    assert sorted(label_name(instances.Value(i)) for i in range(1, instances.Length() + 1)) \
-        == ["wheel", "worm"]
+    assert sorted(label_name(instances.Value(i)) for i in range(1, instances.Length() + 1)) == [
+        "wheel",
+        "worm",
+    ]
     every = TDF_LabelSequence()
     tool.GetComponents_s(top, every, True)
-    assert sorted(label_name(every.Value(i)) for i in range(1, every.Length() + 1)) \
-        == sorted(["wheel", "worm"] + _part_names(d.z2))
+    assert sorted(label_name(every.Value(i)) for i in range(1, every.Length() + 1)) == sorted(
+        ["wheel", "worm"] + _part_names(d.z2)
+    )

@@ -20,8 +20,20 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-LAYERS = ("parallel", "geometry", "contact", "load", "machining", "cad", "checker", "export",
-          "exploration", "figures", "pipelines", "cli")
+LAYERS = (
+    "parallel",
+    "geometry",
+    "contact",
+    "load",
+    "machining",
+    "cad",
+    "checker",
+    "export",
+    "exploration",
+    "figures",
+    "pipelines",
+    "cli",
+)
 # third-party packages each layer may import (the standard library is always allowed)
 THIRD_PARTY = {
     "parallel": set(),
@@ -37,9 +49,23 @@ THIRD_PARTY = {
     "pipelines": {"numpy", "tqdm"},
     "cli": {"numpy", "tqdm"},
 }
-KNOWN_THIRD_PARTY = {"numpy", "OCP", "cadquery", "build123d", "manifold3d", "trimesh",
-                     "matplotlib", "mpl_toolkits", "tqdm", "vtk", "scipy", "PIL", "optuna", "dask",
-                      "distributed"}
+KNOWN_THIRD_PARTY = {
+    "numpy",
+    "OCP",
+    "cadquery",
+    "build123d",
+    "manifold3d",
+    "trimesh",
+    "matplotlib",
+    "mpl_toolkits",
+    "tqdm",
+    "vtk",
+    "scipy",
+    "PIL",
+    "optuna",
+    "dask",
+    "distributed",
+}
 
 
 def imported_modules(source: str, module: str) -> list[tuple[int, str]]:
@@ -52,7 +78,7 @@ def imported_modules(source: str, module: str) -> list[tuple[int, str]]:
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")
-                base = base[:len(base) - node.level + 1]
+                base = base[: len(base) - node.level + 1]
                 name = ".".join(base + ([node.module] if node.module else []))
             else:
                 name = node.module
@@ -63,7 +89,7 @@ def imported_modules(source: str, module: str) -> list[tuple[int, str]]:
 def layer_violations(layer: str, module: str, source: str) -> list[str]:
     """Imports in ``source`` (module ``rollerworm.<layer>...``) that break the layering."""
     bad = []
-    allowed_layers = LAYERS[:LAYERS.index(layer) + 1]
+    allowed_layers = LAYERS[: LAYERS.index(layer) + 1]
     for line, name in imported_modules(source, module):
         top = name.split(".")[0]
         if top == "rollerworm":
@@ -98,35 +124,44 @@ def test_the_layers_hold_the_modules():
     assert sum(1 for _ in package_modules()) > 40
 
 
-@pytest.mark.parametrize("layer, source, culprit", [
-    ("geometry", "import cadquery as cq\n", "cadquery"),
-    ("geometry", "def f():\n    from OCP.gp import gp_Pnt\n", "OCP"),
-    ("geometry", "from ..cad.worm import build_worm\n", "rollerworm.cad.worm"),
-    ("geometry", "import matplotlib.pyplot\n", "matplotlib"),
-    ("cad", "from ..checker.cycle import check\n", "rollerworm.checker.cycle"),
-    ("cad", "import manifold3d\n", "manifold3d"),
-    ("checker", "from ..export import files\n", "rollerworm.export"),
-    ("export", "from ..cli.options import phi1_deg\n", "rollerworm.cli.options"),
-    ("contact", "from ..cad.model import build\n", "rollerworm.cad.model"),
-    ("contact", "from ..load import hertz\n", "rollerworm.load"),
-    ("load", "import matplotlib\n", "matplotlib"),
-    ("machining", "from ..checker.cycle import check\n", "rollerworm.checker.cycle"),
-    ("machining", "import trimesh\n", "trimesh"),
-    ("exploration", "from ..cli import main\n", "rollerworm.cli"),
-    ("geometry", "import optuna\n", "optuna"),
-])
+@pytest.mark.parametrize(
+    "layer, source, culprit",
+    [
+        ("geometry", "import cadquery as cq\n", "cadquery"),
+        ("geometry", "def f():\n    from OCP.gp import gp_Pnt\n", "OCP"),
+        ("geometry", "from ..cad.worm import build_worm\n", "rollerworm.cad.worm"),
+        ("geometry", "import matplotlib.pyplot\n", "matplotlib"),
+        ("cad", "from ..checker.cycle import check\n", "rollerworm.checker.cycle"),
+        ("cad", "import manifold3d\n", "manifold3d"),
+        ("checker", "from ..export import files\n", "rollerworm.export"),
+        ("export", "from ..cli.options import phi1_deg\n", "rollerworm.cli.options"),
+        ("contact", "from ..cad.model import build\n", "rollerworm.cad.model"),
+        ("contact", "from ..load import hertz\n", "rollerworm.load"),
+        ("load", "import matplotlib\n", "matplotlib"),
+        ("machining", "from ..checker.cycle import check\n", "rollerworm.checker.cycle"),
+        ("machining", "import trimesh\n", "trimesh"),
+        ("exploration", "from ..cli import main\n", "rollerworm.cli"),
+        ("geometry", "import optuna\n", "optuna"),
+    ],
+)
 def test_a_module_breaking_the_layers_is_caught(layer, source, culprit):
     bad = layer_violations(layer, f"rollerworm.{layer}.probe", source)
     assert len(bad) == 1 and culprit in bad[0]
 
 
-@pytest.mark.parametrize("layer, source", [
-    ("geometry", "import numpy as np\nfrom .envelope import Envelope\nimport math\n"),
-    ("cad", "from ..geometry.design import Design\nfrom OCP.gp import gp_Pnt\n"),
-    ("cli", "from ..export.build import write_build\nfrom ..checker.cycle import check\n"),
-    ("load", "from ..contact.errors import AssemblyErrors\nfrom ..geometry import meshing\n"),
-    ("exploration", "import optuna\nfrom distributed import Client\nfrom ..export import build\n"),
-])
+@pytest.mark.parametrize(
+    "layer, source",
+    [
+        ("geometry", "import numpy as np\nfrom .envelope import Envelope\nimport math\n"),
+        ("cad", "from ..geometry.design import Design\nfrom OCP.gp import gp_Pnt\n"),
+        ("cli", "from ..export.build import write_build\nfrom ..checker.cycle import check\n"),
+        ("load", "from ..contact.errors import AssemblyErrors\nfrom ..geometry import meshing\n"),
+        (
+            "exploration",
+            "import optuna\nfrom distributed import Client\nfrom ..export import build\n",
+        ),
+    ],
+)
 def test_imports_down_the_chain_are_allowed(layer, source):
     assert layer_violations(layer, f"rollerworm.{layer}.probe", source) == []
 
@@ -137,11 +172,14 @@ def test_geometry_module_importing_cadquery_fails_the_layering_check(tmp_path):
     probe.parent.mkdir()
     probe.write_text((ROOT / "geometry" / "envelope.py").read_text() + "\nimport cadquery\n")
     bad = layer_violations("geometry", "rollerworm.geometry.probe", probe.read_text())
-    assert bad == [f"rollerworm.geometry.probe:{probe.read_text().count(chr(10))} imports "
-                   "cadquery, which the geometry layer may not use"]
+    assert bad == [
+        f"rollerworm.geometry.probe:{probe.read_text().count(chr(10))} imports "
+        "cadquery, which the geometry layer may not use"
+    ]
 
 
 # --- the three rules inside the package: circles, private names, string imports ---------------
+
 
 def _runtime_nodes(tree: ast.AST):
     """Every node of ``tree`` but those under ``if TYPE_CHECKING:`` (imports for the type
@@ -167,7 +205,7 @@ def module_imports(module: str, source: str) -> list[tuple[int, str, list[str]]]
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")
-                base = base[:len(base) - node.level + 1]
+                base = base[: len(base) - node.level + 1]
                 name = ".".join(base + ([node.module] if node.module else []))
             else:
                 name = node.module
@@ -194,11 +232,16 @@ def private_imports(module: str, source: str) -> list[str]:
                 if alias.name.startswith("rollerworm"):
                     modules[alias.asname or alias.name.split(".")[0]] = alias.name
     for node in ast.walk(tree):
-        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
-                and node.value.id in modules and node.attr.startswith("_")
-                and not node.attr.startswith("__")):
-            bad.append(f"{module}:{node.lineno} uses the private "
-                       f"{modules[node.value.id]}.{node.attr}")
+        if (
+            isinstance(node, ast.Attribute)
+            and isinstance(node.value, ast.Name)
+            and node.value.id in modules
+            and node.attr.startswith("_")
+            and not node.attr.startswith("__")
+        ):
+            bad.append(
+                f"{module}:{node.lineno} uses the private {modules[node.value.id]}.{node.attr}"
+            )
     return bad
 
 
@@ -274,32 +317,43 @@ def test_no_module_takes_a_private_name_or_imports_by_a_string():
 
 
 def test_an_import_circle_inside_a_layer_is_caught():
-    sources = {"rollerworm.contact.tca": "def f():\n    from .split import zero_shift\n",
-               "rollerworm.contact.split": "from .tca import tca\n",
-               "rollerworm.contact.gap": "from .tca import tca\n"}
-    assert layer_circles("contact", sources) == [["rollerworm.contact.split",
-                                                  "rollerworm.contact.tca"]]
+    sources = {
+        "rollerworm.contact.tca": "def f():\n    from .split import zero_shift\n",
+        "rollerworm.contact.split": "from .tca import tca\n",
+        "rollerworm.contact.gap": "from .tca import tca\n",
+    }
+    assert layer_circles("contact", sources) == [
+        ["rollerworm.contact.split", "rollerworm.contact.tca"]
+    ]
     sources["rollerworm.contact.split"] = "import math\n"
     assert layer_circles("contact", sources) == []
     # an import for the type checker alone makes no circle at run time
-    sources["rollerworm.contact.split"] = ("from typing import TYPE_CHECKING\n"
-                                           "if TYPE_CHECKING:\n    from .tca import tca\n")
+    sources["rollerworm.contact.split"] = (
+        "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from .tca import tca\n"
+    )
     assert layer_circles("contact", sources) == []
 
 
 def test_a_three_module_circle_through_a_package_import_is_caught():
-    sources = {"rollerworm.cad.__init__": "", "rollerworm.cad.a": "from . import b\n",
-               "rollerworm.cad.b": "from .c import x\n",
-               "rollerworm.cad.c": "from rollerworm.cad import a\n"}
-    assert layer_circles("cad", sources) == [["rollerworm.cad.a", "rollerworm.cad.b",
-                                              "rollerworm.cad.c"]]
+    sources = {
+        "rollerworm.cad.__init__": "",
+        "rollerworm.cad.a": "from . import b\n",
+        "rollerworm.cad.b": "from .c import x\n",
+        "rollerworm.cad.c": "from rollerworm.cad import a\n",
+    }
+    assert layer_circles("cad", sources) == [
+        ["rollerworm.cad.a", "rollerworm.cad.b", "rollerworm.cad.c"]
+    ]
 
 
-@pytest.mark.parametrize("source, culprit", [
-    ("from .tca import _surface_turns\n", "rollerworm.contact.tca._surface_turns"),
-    ("from . import tca\nx = tca._Rollers\n", "rollerworm.contact.tca._Rollers"),
-    ("import rollerworm.contact.tca as t\ny = t._private\n", "rollerworm.contact.tca._private"),
-])
+@pytest.mark.parametrize(
+    "source, culprit",
+    [
+        ("from .tca import _surface_turns\n", "rollerworm.contact.tca._surface_turns"),
+        ("from . import tca\nx = tca._Rollers\n", "rollerworm.contact.tca._Rollers"),
+        ("import rollerworm.contact.tca as t\ny = t._private\n", "rollerworm.contact.tca._private"),
+    ],
+)
 def test_a_private_name_from_another_module_is_caught(source, culprit):
     bad = private_imports("rollerworm.contact.split", source)
     assert len(bad) == 1 and culprit in bad[0]
@@ -310,10 +364,13 @@ def test_public_names_and_dunders_pass_the_private_name_rule():
     assert private_imports("rollerworm.contact.split", source) == []
 
 
-@pytest.mark.parametrize("source", [
-    "import importlib\nm = importlib.import_module('rollerworm.load.analysis')\n",
-    "import importlib.util\nok = importlib.util.find_spec('rollerworm.load')\n",
-    "m = __import__('rollerworm.cad.model')\n",
-])
+@pytest.mark.parametrize(
+    "source",
+    [
+        "import importlib\nm = importlib.import_module('rollerworm.load.analysis')\n",
+        "import importlib.util\nok = importlib.util.find_spec('rollerworm.load')\n",
+        "m = __import__('rollerworm.cad.model')\n",
+    ],
+)
 def test_a_string_import_is_caught(source):
     assert len(string_imports("rollerworm.exploration.objectives", source)) == 1

@@ -12,6 +12,7 @@ from __future__ import annotations
 import pickle
 
 import pytest
+from conftest import SAMPLE
 
 import rollerworm
 from rollerworm.cli import main
@@ -20,8 +21,6 @@ from rollerworm.exploration import executor
 from rollerworm.exploration.executor import ClusterError, Executor, check_scheduler_address
 from rollerworm.geometry.errors import ArgumentError, DesignError, RollerwormError
 from rollerworm.geometry.numbers import Range, checked_argument, checked_number
-
-from conftest import SAMPLE
 
 
 @pytest.fixture(scope="module")
@@ -48,6 +47,7 @@ def _cli_line(capsys, argv: list[str]) -> str:
 
 # --- the hierarchy ----------------------------------------------------------------------------
 
+
 def test_every_error_is_a_rollerworm_error_and_the_value_errors_stay_value_errors():
     assert issubclass(DesignError, RollerwormError) and issubclass(DesignError, ValueError)
     assert issubclass(ArgumentError, RollerwormError) and issubclass(ArgumentError, ValueError)
@@ -59,7 +59,11 @@ def test_errors_pickle_with_their_attributes():
     back = pickle.loads(pickle.dumps(exc))
     assert type(back) is ArgumentError and str(back) == str(exc)
     assert (back.argument, back.value, back.reason, back.unit) == (
-        exc.argument, exc.value, exc.reason, exc.unit)
+        exc.argument,
+        exc.value,
+        exc.reason,
+        exc.unit,
+    )
     shown = ArgumentError("split_shift", 1.0, "needs layout = split", "mm", "1")
     assert str(pickle.loads(pickle.dumps(shown))) == "split_shift 1 mm needs layout = split"
     refused = DesignError("roller_radius 12 mm collides", "roller_radius")
@@ -68,7 +72,10 @@ def test_errors_pickle_with_their_attributes():
     cluster = pickle.loads(pickle.dumps(ClusterError("tcp://h:1", "cannot be reached: x")))
     assert str(cluster) == "scheduler 'tcp://h:1' cannot be reached: x"
     assert (cluster.argument, cluster.value, cluster.reason) == (
-        "scheduler", "tcp://h:1", "cannot be reached: x")
+        "scheduler",
+        "tcp://h:1",
+        "cannot be reached: x",
+    )
 
 
 def test_argument_error_message_is_argument_value_reason():
@@ -96,11 +103,14 @@ def test_flags_table_maps_python_names_to_the_options_the_commands_take():
     assert FLAGS["steps"] == "--steps" and FLAGS["split_shift"] == "--split-shift"
     assert FLAGS["torque_nm"] == "--torque" and FLAGS["speed_rpm"] == "--speed"
     assert FLAGS["tool_diameter"] == "--tool-diameter" and FLAGS["scheduler"] == "--scheduler"
-    assert message(ArgumentError("ROLLERWORM_PROCESSES", "3", "must be 1 or 2")) == \
-        "ROLLERWORM_PROCESSES '3' must be 1 or 2"  # no option sets it: shown as it is
+    assert (
+        message(ArgumentError("ROLLERWORM_PROCESSES", "3", "must be 1 or 2"))
+        == "ROLLERWORM_PROCESSES '3' must be 1 or 2"
+    )  # no option sets it: shown as it is
 
 
 # --- contact ----------------------------------------------------------------------------------
+
 
 def test_tca_steps_names_steps(design, capsys):
     with pytest.raises(ArgumentError) as info:
@@ -126,8 +136,9 @@ def test_tca_unknown_assembly_error_names_errors(design, capsys):
     _names_argument(info.value, "errors")
     assert "centre_distanse" in str(info.value) and "centre_distance" in str(info.value)
     line = _cli_line(capsys, ["tca", str(SAMPLE), "--error", "centre_distanse=0.01"])
-    assert line.startswith("--error: unknown assembly error 'centre_distanse'; known: "
-                           "centre_distance, ")
+    assert line.startswith(
+        "--error: unknown assembly error 'centre_distanse'; known: centre_distance, "
+    )
 
 
 def test_tca_split_shift_on_a_single_worm_names_split_shift(design, capsys):
@@ -149,13 +160,16 @@ def test_tca_wheel_axial_on_the_groove_floor_names_the_key(design, capsys):
 
 # --- load -------------------------------------------------------------------------------------
 
+
 def test_load_torque_names_torque_nm(design, tmp_path, capsys):
     with pytest.raises(ArgumentError) as info:
         rollerworm.load_analysis(design, torque_nm=-5, speed_rpm=100)
     _names_argument(info.value, "torque_nm")
     assert str(info.value) == "torque_nm -5 N m is out of range (0, 1e+07]"
-    line = _cli_line(capsys, ["load", str(SAMPLE), "--torque", "-5", "--speed", "100",
-                              "--out", str(tmp_path / "out")])
+    line = _cli_line(
+        capsys,
+        ["load", str(SAMPLE), "--torque", "-5", "--speed", "100", "--out", str(tmp_path / "out")],
+    )
     assert line == "--torque '-5' N m is out of range (0, 1e+07]"
     assert not (tmp_path / "out").exists()
 
@@ -175,7 +189,11 @@ def test_load_inputs_is_the_one_range_check_of_the_command_too():
 
     checked = load_inputs("5", "100", "fixed", "24", "40")
     assert (checked.torque_nm, checked.speed_rpm, checked.steps, checked.slices) == (
-        5.0, 100.0, 24, 40)
+        5.0,
+        100.0,
+        24,
+        40,
+    )
     assert LOAD_RANGES["speed_rpm"].text() == "(0, 100000]"
     with pytest.raises(ArgumentError) as info:
         load_inputs("5", "100", "fixed", "24", "x")
@@ -184,13 +202,15 @@ def test_load_inputs_is_the_one_range_check_of_the_command_too():
 
 # --- machining --------------------------------------------------------------------------------
 
+
 def test_cutting_option_names_its_field(design, tmp_path, capsys):
     with pytest.raises(ArgumentError) as info:
         rollerworm.plan_machining(design, rollerworm.CuttingOptions(feed=0.0))
     _names_argument(info.value, "feed")
     assert str(info.value) == "feed 0.0 mm/min is out of range [1, 10000]"
-    line = _cli_line(capsys, ["machine", str(SAMPLE), "--out", str(tmp_path / "out"),
-                              "--feed", "0"])
+    line = _cli_line(
+        capsys, ["machine", str(SAMPLE), "--out", str(tmp_path / "out"), "--feed", "0"]
+    )
     assert line == "--feed 0.0 mm/min is out of range [1, 10000]"
     assert not (tmp_path / "out").exists()
 
@@ -200,12 +220,14 @@ def test_roughing_tool_larger_than_the_roller_names_tool_diameter(design, capsys
         rollerworm.plan_machining(design, rollerworm.CuttingOptions(tool_diameter=50.0))
     _names_argument(info.value, "tool_diameter")
     assert "at most the roller diameter 2R" in str(info.value)
-    line = _cli_line(capsys, ["machine", str(SAMPLE), "--out", str(tmp_path / "out"),
-                              "--tool-diameter", "50"])
+    line = _cli_line(
+        capsys, ["machine", str(SAMPLE), "--out", str(tmp_path / "out"), "--tool-diameter", "50"]
+    )
     assert line.startswith("--tool-diameter 50.0 mm is out of range (0, ")
 
 
 # --- geometry ---------------------------------------------------------------------------------
+
 
 def test_bad_design_key_names_the_key(capsys):
     good = dict(centre_distance=75.0, roller_count=20, roller_radius=7.0)
@@ -219,6 +241,7 @@ def test_bad_design_key_names_the_key(capsys):
 
 # --- checker ----------------------------------------------------------------------------------
 
+
 def test_check_steps_names_steps(capsys):
     params = rollerworm.load_params(SAMPLE)
     with pytest.raises(RollerwormError) as info:
@@ -230,16 +253,31 @@ def test_check_steps_names_steps(capsys):
 
 # --- exploration ------------------------------------------------------------------------------
 
+
 def test_malformed_scheduler_address_names_scheduler(tmp_path, capsys):
     with pytest.raises(ArgumentError) as info:
         check_scheduler_address("not an address")
     _names_argument(info.value, "scheduler")
     space = tmp_path / "space.toml"
     space.write_text("roller_radius = [5.0, 9.0]\n")
-    line = _cli_line(capsys, ["explore", str(SAMPLE), "--space", str(space), "--trials", "2",
-                              "--out", str(tmp_path / "out"), "--scheduler", "not an address"])
-    assert line == ("--scheduler 'not an address' is not a scheduler address such as "
-                    "tcp://127.0.0.1:8786")
+    line = _cli_line(
+        capsys,
+        [
+            "explore",
+            str(SAMPLE),
+            "--space",
+            str(space),
+            "--trials",
+            "2",
+            "--out",
+            str(tmp_path / "out"),
+            "--scheduler",
+            "not an address",
+        ],
+    )
+    assert line == (
+        "--scheduler 'not an address' is not a scheduler address such as tcp://127.0.0.1:8786"
+    )
 
 
 def test_unreachable_scheduler_is_a_cluster_error(monkeypatch, tmp_path, capsys):
@@ -253,13 +291,27 @@ def test_unreachable_scheduler_is_a_cluster_error(monkeypatch, tmp_path, capsys)
     assert message(info.value).startswith(f"--scheduler {address!r} cannot be reached")
     space = tmp_path / "space.toml"
     space.write_text("roller_radius = [5.0, 9.0]\n")
-    line = _cli_line(capsys, ["explore", str(SAMPLE), "--space", str(space), "--trials", "2",
-                              "--out", str(tmp_path / "out"), "--scheduler", address,
-                              "--quiet"])
+    line = _cli_line(
+        capsys,
+        [
+            "explore",
+            str(SAMPLE),
+            "--space",
+            str(space),
+            "--trials",
+            "2",
+            "--out",
+            str(tmp_path / "out"),
+            "--scheduler",
+            address,
+            "--quiet",
+        ],
+    )
     assert line.startswith(f"--scheduler {address!r} cannot be reached")
 
 
 # --- contact's modules ------------------------------------------------------------------------
+
 
 def test_contact_modules_import_only_earlier_ones_and_no_private_names():
     import ast

@@ -4,13 +4,12 @@ import math
 
 import numpy as np
 import pytest
+from conftest import SAMPLE
 
 from rollerworm.geometry import limits, meshing
 from rollerworm.geometry.errors import DesignError
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.params import load_params
-
-from conftest import SAMPLE
+from rollerworm.geometry.rules import resolve
 
 
 def _numeric_normal_sign(env, u, phi2, flank, h=1e-5):
@@ -32,7 +31,9 @@ def test_limit_line_is_where_finite_difference_normal_flips(sample_design, flank
 
 @pytest.mark.parametrize("phi2_deg, notes_u", [(0, 4.0), (20, 7.5), (40, 10.8)])
 def test_flank_a_undercut_zone_matches_the_documented_values(sample_design, phi2_deg, notes_u):
-    """docs/model.md section 5: flank A singular below about 4 / 7.5 / 10.8 mm at phi2 = 0 / 20 / 40 deg.
+    """docs/model.md section 5: flank A singular below about 4 / 7.5 / 10.8 mm.
+
+    At phi2 = 0 / 20 / 40 deg.
 
     The exact first-kind line lies within 20 % below those rounded figures (3.55, 6.13, 9.22 mm):
     singular at 0.8 x the figure, regular from 1.2 x the figure up, on a grid of u.
@@ -55,8 +56,8 @@ def test_flank_b_is_singular_only_below_4_mm_around_minus10_to_20_deg(sample_des
     phi2 = np.radians(np.arange(-40, 41, 2))
     lim = limits.limit_line(sample_design, phi2, "B")
     inside = (phi2 >= math.radians(-10)) & (phi2 <= math.radians(20))
-    assert np.all(lim[inside] > 1.0)          # singular somewhere at small u there
-    assert np.nanmax(lim) < 4.0               # never above 4 mm
+    assert np.all(lim[inside] > 1.0)  # singular somewhere at small u there
+    assert np.nanmax(lim) < 4.0  # never above 4 mm
     assert np.all(np.isnan(lim[phi2 <= math.radians(-20)]))  # regular everywhere further out
 
 
@@ -65,8 +66,9 @@ def test_sample_is_regular_over_its_whole_working_zone(sample_design):
     for flank in "AB":
         act = zone.active[flank]
         assert act.sum() > 1000
-        s = limits.signed_regularity(sample_design, zone.u[None, :],
-                                     zone.phi2[:, None] / sample_design.i21, flank)
+        s = limits.signed_regularity(
+            sample_design, zone.u[None, :], zone.phi2[:, None] / sample_design.i21, flank
+        )
         # |r_u x r_phi| / (|r_u| |r_phi|) bounded away from 0 (the singular line has 0)
         assert s[act].min() > 0.2
     assert limits.undercut_margin(sample_design) > 1.0
@@ -91,12 +93,14 @@ def _deepest_roller_intrusion(d, pts, n_sweep=4001):
     depth = np.full(len(pts), -np.inf)
     for k in range(d.z1):
         c, s = math.cos(2 * math.pi * k / d.z1), math.sin(2 * math.pi * k / d.z1)
-        turned = np.stack([c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1],
-                           pts[:, 2]], -1)  # into the frame of start k
+        turned = np.stack(
+            [c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1], pts[:, 2]], -1
+        )  # into the frame of start k
         q = _roller_frame(env, turned[None], sweep[:, None] / env.i21, sweep[:, None])
         on_roller = (q[..., 2] >= d.u_min) & (q[..., 2] <= d.u_max)
-        depth = np.maximum(depth, np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]),
-                                           -np.inf).max(0))
+        depth = np.maximum(
+            depth, np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]), -np.inf).max(0)
+        )
     return depth
 
 
@@ -108,8 +112,14 @@ def test_no_working_flank_point_is_cut_away_by_the_roller_elsewhere(sample_desig
         assert _deepest_roller_intrusion(sample_design, pts).max() < 1e-6
 
 
-CUT_THROUGH = dict(centre_distance=131.174, worm_starts=3, roller_count=32, roller_radius=9.774,
-                   throat_coefficient=0.153, hand="left")  # found by the random-design run
+CUT_THROUGH = dict(
+    centre_distance=131.174,
+    worm_starts=3,
+    roller_count=32,
+    roller_radius=9.774,
+    throat_coefficient=0.153,
+    hand="left",
+)  # found by the random-design run
 
 
 def test_worm_ends_before_the_neighbouring_pass_cuts_through_the_thread_below_the_tip():
@@ -136,7 +146,7 @@ def test_worm_ends_before_the_neighbouring_pass_cuts_through_the_thread_below_th
 
 
 def test_thread_land_of_sample_matches_pitch_minus_groove_width_at_centre(sample_design):
-    """At the worm centre the land is roughly pitch 2 pi a / Z2 minus the groove width at the tip."""
+    """At the worm centre the land is about the pitch 2 pi a / Z2 less the groove's tip width."""
     z_mid, land = limits.tip_land_profile(sample_design)
     centre = land[np.argmin(np.abs(z_mid))]
     assert 0 < centre < sample_design.axial_pitch - 2 * sample_design.R + 1.0
@@ -148,6 +158,7 @@ def test_pointed_thread_near_the_ends_sets_the_worm_length():
     length rule stops the worm where it reaches min_thread_land, an explicit longer worm is
     refused naming worm_length."""
     from rollerworm.geometry.errors import DesignError
+
     keys = ["roller_count=30", "min_roller_gap=0", "min_thread_land=0.5"]
     d = resolve(load_params(SAMPLE, keys))
     z_mid, land = limits.tip_land_profile(d)
@@ -160,8 +171,12 @@ def test_pointed_thread_near_the_ends_sets_the_worm_length():
     assert err.value.parameter == "worm_length" and "pointed thread" in str(err.value)
 
 
-SMALL = ["centre_distance=40.0", "roller_count=15", "roller_radius=2.27",
-         "throat_coefficient=0.1"]  # a drive the random-design run found (issue 6)
+SMALL = [
+    "centre_distance=40.0",
+    "roller_count=15",
+    "roller_radius=2.27",
+    "throat_coefficient=0.1",
+]  # a drive the random-design run found (issue 6)
 
 
 def test_worm_ends_before_roller_ends_meet_the_undercut_below_the_working_zone():
@@ -199,6 +214,7 @@ def test_worm_ends_before_roller_ends_meet_the_undercut_below_the_working_zone()
 
 def test_no_land_anywhere_is_refused_naming_roller_radius():
     from rollerworm.geometry.errors import DesignError
+
     with pytest.raises(DesignError) as err:
         resolve(load_params(SAMPLE, ["roller_count=32", "min_roller_gap=0"]))
     assert err.value.parameter == "roller_radius" and "thread" in str(err.value)
@@ -279,8 +295,14 @@ def _fewest_on_a_flank(design, steps=499, n_u=251):
     """Fewest rollers on either flank over a pitch, sampled finer than the rule (odd steps)."""
     phi1 = np.linspace(0.0, 2 * np.pi / design.z1, steps, endpoint=False)
     lines = meshing.contact_lines(design, phi1, n_u)
-    return min(int(np.any(lines[f]["active"][..., 1:] & lines[f]["active"][..., :-1],
-                          axis=-1).sum(-1).min()) for f in ("A", "B"))
+    return min(
+        int(
+            np.any(lines[f]["active"][..., 1:] & lines[f]["active"][..., :-1], axis=-1)
+            .sum(-1)
+            .min()
+        )
+        for f in ("A", "B")
+    )
 
 
 @pytest.mark.parametrize("length", [5.0, 12.0, 20.0, 30.0, 60.0])

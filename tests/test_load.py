@@ -14,6 +14,7 @@ import zipfile
 
 import numpy as np
 import pytest
+from conftest import SAMPLE, SAMPLES
 
 from rollerworm.geometry import catalogue
 from rollerworm.geometry.params import load_params
@@ -25,8 +26,6 @@ from rollerworm.load.efficiency import friction_power
 from rollerworm.load.life import rating_life
 from rollerworm.load.sharing import solve_sharing
 from rollerworm.load.slices import LineSlices, line_slices
-
-from conftest import SAMPLE, SAMPLES
 
 ROOT = SAMPLES.parent
 
@@ -40,13 +39,15 @@ def design():
 
 # -- Hertz line contact ---------------------------------------------------------------------
 
+
 def test_hertz_matches_the_dimensional_two_cylinder_form():
     # second form: b = sqrt(2F/(pi l) ((1-nu1^2)/E1 + (1-nu2^2)/E2) / (1/d1 + 1/d2)),
     # p_max = 2F/(pi b l) (Budynas & Nisbett, Shigley's Mechanical Engineering Design, eq. 3-73/74)
     f, length, d1, d2 = 2400.0, 12.0, 14.0, 30.0
     e1, nu1, e2, nu2 = 206000.0, 0.3, 120000.0, 0.25
-    b2 = math.sqrt(2 * f / (math.pi * length) * ((1 - nu1 ** 2) / e1 + (1 - nu2 ** 2) / e2)
-                   / (1 / d1 + 1 / d2))
+    b2 = math.sqrt(
+        2 * f / (math.pi * length) * ((1 - nu1**2) / e1 + (1 - nu2**2) / e2) / (1 / d1 + 1 / d2)
+    )
     p2 = 2 * f / (math.pi * b2 * length)
     e_star = hertz.effective_modulus(e1, nu1, e2, nu2)
     k = 2 / d1 + 2 / d2
@@ -66,19 +67,19 @@ def test_hertz_reproduces_stachowiaks_worked_example_of_two_steel_rollers():
     p0 = float(hertz.max_pressure(w / two_l, k, e_star))
     # the example's own formulas in its notation: 1/E' = (1/2) sum (1 - nu^2)/E, l the
     # half-length, b = sqrt(4 W R' / (pi l E')), p_max = W / (pi b l), p_av = W / (4 b l)
-    l, r_red = two_l / 2, 1 / k
-    e_red = 1 / (0.5 * ((1 - nu ** 2) / e + (1 - nu ** 2) / e))
-    b_book = math.sqrt(4 * w * r_red / (math.pi * l * e_red))
+    half, r_red = two_l / 2, 1 / k
+    e_red = 1 / (0.5 * ((1 - nu**2) / e + (1 - nu**2) / e))
+    b_book = math.sqrt(4 * w * r_red / (math.pi * half * e_red))
     assert b == pytest.approx(b_book, rel=1e-12)
-    assert p0 == pytest.approx(w / (math.pi * b_book * l), rel=1e-12)
+    assert p0 == pytest.approx(w / (math.pi * b_book * half), rel=1e-12)
     # the printed figures, to the digits printed
-    assert round(r_red * 1e-3, 6) == 6e-3                  # m
-    assert round(e_red * 1e6 / 1e11, 3) == 2.308           # 1e11 Pa
-    assert round(b * 1e-3 * 1e6, 2) == 5.75                # 1e-6 m
-    assert round(w / (4 * b * l), 1) == 43.5               # MPa, mean pressure
+    assert round(r_red * 1e-3, 6) == 6e-3  # m
+    assert round(e_red * 1e6 / 1e11, 3) == 2.308  # 1e11 Pa
+    assert round(b * 1e-3 * 1e6, 2) == 5.75  # 1e-6 m
+    assert round(w / (4 * b * half), 1) == 43.5  # MPa, mean pressure
     # the book's 55.4 MPa is W / (pi b l) with b rounded to 5.75e-6 m first (55.36 MPa);
     # unrounded it is 55.33 MPa: within that rounding (0.087 %) and its own (0.09 %)
-    assert round(w / (math.pi * 5.75e-3 * l), 1) == 55.4
+    assert round(w / (math.pi * 5.75e-3 * half), 1) == 55.4
     assert p0 == pytest.approx(55.4, rel=0.0018)
 
 
@@ -94,38 +95,41 @@ def test_hertz_pressure_integrates_to_the_line_load():
 
 # -- EHL film -------------------------------------------------------------------------------
 
+
 def test_dowson_higginson_dimensionless_equals_the_dimensional_form():
     q, k, eta, alpha, u = 60.0, 0.15, 0.194e-6, 20e-3, 3000.0
     e_red = 2 * STEEL
-    h = 2.65 * (eta * u) ** 0.7 * alpha ** 0.54 * (1 / k) ** 0.43 / (e_red ** 0.03 * q ** 0.13)
+    h = 2.65 * (eta * u) ** 0.7 * alpha**0.54 * (1 / k) ** 0.43 / (e_red**0.03 * q**0.13)
     assert ehl.min_film_thickness(q, k, STEEL, eta, alpha, u) == pytest.approx(h, rel=1e-12)
 
 
 def test_film_scales_with_the_published_exponents_and_vanishes_without_entrainment():
-    base = dict(line_load=60.0, curvature=0.15, e_star=STEEL, viscosity=0.194e-6, alpha=0.02,
-                speed=3000.0)
+    base = dict(
+        line_load=60.0, curvature=0.15, e_star=STEEL, viscosity=0.194e-6, alpha=0.02, speed=3000.0
+    )
     h0 = ehl.min_film_thickness(**base)
-    assert ehl.min_film_thickness(**{**base, "speed": 6000.0}) / h0 == pytest.approx(2 ** 0.7)
-    assert ehl.min_film_thickness(**{**base, "line_load": 120.0}) / h0 == \
-        pytest.approx(2 ** -0.13)
+    assert ehl.min_film_thickness(**{**base, "speed": 6000.0}) / h0 == pytest.approx(2**0.7)
+    assert ehl.min_film_thickness(**{**base, "line_load": 120.0}) / h0 == pytest.approx(2**-0.13)
     assert ehl.min_film_thickness(**{**base, "speed": 0.0}) == 0.0
     assert ehl.film_parameter(0.5, 0.3, 0.4) == pytest.approx(1.0)
 
 
 # -- compliance -----------------------------------------------------------------------------
 
+
 def test_palmgren_law_for_steel_is_palmgrens_formula():
     law = PalmgrenLine(STEEL_E_STAR)
     force, length = 1500.0, 8.0
-    delta = PALMGREN_CONSTANT * force ** 0.9 / length ** 0.8
+    delta = PALMGREN_CONSTANT * force**0.9 / length**0.8
     assert law.approach(force / length, length) == pytest.approx(delta, rel=1e-12)
     assert law.line_load(delta, length) == pytest.approx(force / length, rel=1e-12)
     # a softer material approaches more, by (E*_steel / E*)^0.9
     soft = PalmgrenLine(STEEL_E_STAR / 2)
-    assert soft.approach(force / length, length) / delta == pytest.approx(2 ** 0.9)
+    assert soft.approach(force / length, length) / delta == pytest.approx(2**0.9)
 
 
 # -- load sharing ---------------------------------------------------------------------------
+
 
 def _line(arm, n=21, length=6.0, roller=0):
     """A synthetic straight line of constant arm ``arm`` (mm/rad), no sliding."""
@@ -133,9 +137,25 @@ def _line(arm, n=21, length=6.0, roller=0):
     weights = np.full(n, length / (n - 1))
     weights[[0, -1]] *= 0.5
     normal = np.tile([1.0, 0, 0], (n, 1))
-    return LineSlices(1, roller, "B", 0.0, 0.0, 0.0, np.linspace(0, length, n), weights,
-                      np.full(n, arm), normal, z, normal * arm, z, np.array([0, 0, 1.0]),
-                      np.full(n, 0.15), np.full(n, 5.0), ("roller end", "worm tip"))
+    return LineSlices(
+        1,
+        roller,
+        "B",
+        0.0,
+        0.0,
+        0.0,
+        np.linspace(0, length, n),
+        weights,
+        np.full(n, arm),
+        normal,
+        z,
+        normal * arm,
+        z,
+        np.array([0, 0, 1.0]),
+        np.full(n, 0.15),
+        np.full(n, 5.0),
+        ("roller end", "worm tip"),
+    )
 
 
 def test_one_line_of_constant_arm_gives_the_closed_form():
@@ -160,8 +180,10 @@ def test_two_lines_share_by_compatibility_not_equally():
 def test_moments_balance_the_torque_at_every_step(design):
     r = load_analysis(design, 100.0, 300.0, steps=6, slices=20)
     for st in r.steps:
-        moment = sum(float(np.sum(q * -line.arm * line.weights))
-                     for q, line in zip(st.sharing.line_loads, st.lines))
+        moment = sum(
+            float(np.sum(q * -line.arm * line.weights))
+            for q, line in zip(st.sharing.line_loads, st.lines)
+        )
         assert moment == pytest.approx(100e3, rel=1e-9)
         loaded = {line.flank for line, f in zip(st.lines, st.sharing.forces) if f > 0}
         assert loaded == {"B"}  # worm turning +phi1 pushes the rollers with flank B
@@ -172,7 +194,7 @@ def test_single_roller_on_a_flank_gives_the_closed_form():
     d = resolve(load_params(ROOT / "samples" / "split.toml"))
     for k in range(90):
         phi1 = 2 * math.pi * k / 90
-        lines = [l for l in line_slices(d, phi1, 41) if l.flank == "B"]
+        lines = [line for line in line_slices(d, phi1, 41) if line.flank == "B"]
         if len(lines) == 1:
             break
     else:
@@ -184,7 +206,7 @@ def test_single_roller_on_a_flank_gives_the_closed_form():
     # q = E* (-h s / (c l^0.1))^(1/0.9): the moment is s^(10/9) times a line integral
     c, length = law.coefficient, line.length
     integral = np.sum((-line.arm) ** (1 / 0.9) * -line.arm * line.weights)
-    s = (torque / (STEEL * (c * length ** 0.1) ** (-1 / 0.9) * integral)) ** 0.9
+    s = (torque / (STEEL * (c * length**0.1) ** (-1 / 0.9) * integral)) ** 0.9
     assert share.lag == pytest.approx(s, rel=1e-10)
 
 
@@ -203,6 +225,7 @@ def test_left_hand_mirror_carries_the_same_load(design):
 
 
 # -- efficiency -----------------------------------------------------------------------------
+
 
 def test_no_friction_is_lossless():
     d = resolve(load_params(SAMPLE, ["friction_coefficient=0"]))
@@ -240,6 +263,7 @@ def test_rolling_rollers_lose_less_than_fixed_ones(design):
 
 
 # -- catalogue rollers and life -------------------------------------------------------------
+
 
 def test_every_catalogue_value_has_a_source():
     rows = catalogue.catalogue()
@@ -280,20 +304,33 @@ def test_sample_with_a_catalogue_roller_reports_its_life():
 
 # -- command line ---------------------------------------------------------------------------
 
+
 def _run(*args):
-    return subprocess.run([sys.executable, "-m", "rollerworm.cli", "load", str(SAMPLE), *args],
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "rollerworm.cli", "load", str(SAMPLE), *args],
+        capture_output=True,
+        text=True,
+    )
 
 
 def test_load_command_writes_its_three_files(tmp_path):
     out = tmp_path / "load"
-    proc = _run("--torque", "100", "--speed", "300", "--out", str(out), "--steps", "6",
-                "--quiet")
+    proc = _run("--torque", "100", "--speed", "300", "--out", str(out), "--steps", "6", "--quiet")
     assert proc.returncode == 0, proc.stderr
     header = (out / "load.csv").read_text().splitlines()[0].split(",")
-    assert header[:11] == ["pair", "phi1_deg", "phi2_deg", "u_mm", "flank",
-                           "line_load_N_per_mm", "hertz_pressure_MPa", "half_width_mm",
-                           "film_thickness_um", "film_parameter", "sliding_velocity_mm_s"]
+    assert header[:11] == [
+        "pair",
+        "phi1_deg",
+        "phi2_deg",
+        "u_mm",
+        "flank",
+        "line_load_N_per_mm",
+        "hertz_pressure_MPa",
+        "half_width_mm",
+        "film_thickness_um",
+        "film_parameter",
+        "sliding_velocity_mm_s",
+    ]
     data = json.loads((out / "load.json").read_text())
     assert data["hertz_pressure_max_MPa"] > 0 and 0 < data["efficiency_worm_driving"] < 1
     shares = [sum(p["share"] for p in st["pairs"]) for st in data["steps"]]
@@ -301,14 +338,19 @@ def test_load_command_writes_its_three_files(tmp_path):
     assert (out / "load.png").stat().st_size > 10000
 
 
-@pytest.mark.parametrize("args, words", [
-    (["--torque", "0", "--speed", "300"], "--torque"),
-    (["--torque", "-5", "--speed", "300"], "--torque"),
-    (["--torque", "100", "--speed", "nan"], "--speed"),
-    (["--torque", "100", "--speed", "300", "--set", "roller=KR22"], "roller 'KR22'"),
-    (["--torque", "100", "--speed", "300", "--set", "roller_youngs_modulus=0"],
-     "roller_youngs_modulus"),
-])
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--torque", "0", "--speed", "300"], "--torque"),
+        (["--torque", "-5", "--speed", "300"], "--torque"),
+        (["--torque", "100", "--speed", "nan"], "--speed"),
+        (["--torque", "100", "--speed", "300", "--set", "roller=KR22"], "roller 'KR22'"),
+        (
+            ["--torque", "100", "--speed", "300", "--set", "roller_youngs_modulus=0"],
+            "roller_youngs_modulus",
+        ),
+    ],
+)
 def test_bad_load_input_is_one_line_exit_2_and_no_files(tmp_path, args, words):
     out = tmp_path / "never"
     proc = _run(*args, "--out", str(out))
@@ -321,26 +363,55 @@ def test_bad_load_input_is_one_line_exit_2_and_no_files(tmp_path, args, words):
 def test_bad_operating_point_names_its_parameter(design):
     from rollerworm.geometry.errors import ArgumentError
 
-    for torque, speed, name in ((0.0, 300.0, "torque_nm"), (100.0, -1.0, "speed_rpm"),
-                                (float("nan"), 300.0, "torque_nm")):
+    for torque, speed, name in (
+        (0.0, 300.0, "torque_nm"),
+        (100.0, -1.0, "speed_rpm"),
+        (float("nan"), 300.0, "torque_nm"),
+    ):
         with pytest.raises(ArgumentError) as info:
             load_analysis(design, torque, speed)
         assert info.value.argument == name and str(info.value).startswith(name + " ")
 
 
 def test_info_says_what_the_catalogue_roller_set():
-    proc = subprocess.run([sys.executable, "-m", "rollerworm.cli", "info", str(SAMPLE), "--set",
-                           "roller=CF8", "--json"], capture_output=True, text=True, check=True)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "rollerworm.cli",
+            "info",
+            str(SAMPLE),
+            "--set",
+            "roller=CF8",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     summary = json.loads(proc.stdout)
     assert summary["roller_radius_mm"] == 9.5 and summary["pin_diameter_mm"] == 8
-    assert "CF8" in summary["catalogue_roller"] and "working length 11 mm" in \
-        summary["catalogue_roller"]
+    assert (
+        "CF8" in summary["catalogue_roller"]
+        and "working length 11 mm" in summary["catalogue_roller"]
+    )
 
 
 def test_load_command_under_an_assembly_error(tmp_path):
     out = tmp_path / "err"
-    proc = _run("--torque", "100", "--speed", "300", "--out", str(out), "--steps", "2",
-                "--error", "centre_distance=0.02", "--quiet")
+    proc = _run(
+        "--torque",
+        "100",
+        "--speed",
+        "300",
+        "--out",
+        str(out),
+        "--steps",
+        "2",
+        "--error",
+        "centre_distance=0.02",
+        "--quiet",
+    )
     assert proc.returncode == 0, proc.stderr
     data = json.loads((out / "load.json").read_text())
     assert data["assembly_errors"]["centre_distance"] == 0.02
@@ -348,8 +419,10 @@ def test_load_command_under_an_assembly_error(tmp_path):
 
 
 @pytest.mark.proof
-@pytest.mark.parametrize("error, limit", [(None, 1e-3), ({"centre_distance": 0.02}, 5e-3),
-                                          ({"roller_radius": -0.005}, 5e-3)])
+@pytest.mark.parametrize(
+    "error, limit",
+    [(None, 1e-3), ({"centre_distance": 0.02}, 5e-3), ({"roller_radius": -0.005}, 5e-3)],
+)
 def test_the_full_cycle_converges_with_the_slices(design, error, limit):
     coarse = load_analysis(design, 100.0, 300.0, errors=error, slices=40)
     fine = load_analysis(design, 100.0, 300.0, errors=error, slices=80)
@@ -361,15 +434,25 @@ def test_the_full_cycle_converges_with_the_slices(design, error, limit):
 def test_the_catalogue_is_in_the_wheel(tmp_path):
     # built as tests/test_packaging.py builds it: from a copy, in an isolated build
     tree = tmp_path / "tree"
-    shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
-        ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", "out*", ".hypothesis"))
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w",
-                    str(tmp_path), str(tree)], check=True, capture_output=True, timeout=600)
+    shutil.copytree(
+        ROOT,
+        tree,
+        ignore=shutil.ignore_patterns(
+            ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", "out*", ".hypothesis"
+        ),
+    )
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(tree)],
+        check=True,
+        capture_output=True,
+        timeout=600,
+    )
     (wheel,) = tmp_path.glob("rollerworm-*.whl")
     assert "rollerworm/geometry/roller_catalogue.csv" in zipfile.ZipFile(wheel).namelist()
 
 
 # -- assembly errors (initial gaps from rollerworm.contact) ---------------------------------
+
 
 def test_zero_errors_are_the_nominal_drive(design):
     a = load_analysis(design, 100.0, 300.0, steps=2, slices=20)
@@ -386,8 +469,10 @@ def test_assembly_errors_change_shares_and_pressure_and_still_balance(design, er
         change = np.abs(st.sharing.shares - st0.sharing.shares).max()
         assert change > 0.02
         # the wheel's moment balance holds with the gaps, flank A's arms counted
-        moment = sum(float(np.sum(q * -line.arm * line.weights))
-                     for q, line in zip(st.sharing.line_loads, st.lines))
+        moment = sum(
+            float(np.sum(q * -line.arm * line.weights))
+            for q, line in zip(st.sharing.line_loads, st.lines)
+        )
         assert moment == pytest.approx(100e3, rel=1e-9)
 
 

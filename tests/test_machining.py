@@ -28,28 +28,30 @@ import subprocess
 
 import numpy as np
 import pytest
+from conftest import SAMPLE, SAMPLES
 from gcodeparser import parse_gcode_lines
 
 from rollerworm.cli import main
 from rollerworm.geometry.meshing import active_mask, reach_angle
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
-from rollerworm.machining.frames import blank_angle_deg, cutter_axis, machine_to_worm, \
-    worm_to_machine
-from rollerworm.machining.interpolation import groove_floor, max_step, sagitta, \
-    sampled_flank_error
+from rollerworm.machining.frames import (
+    blank_angle_deg,
+    cutter_axis,
+    machine_to_worm,
+    worm_to_machine,
+)
+from rollerworm.machining.interpolation import groove_floor, max_step, sagitta, sampled_flank_error
 from rollerworm.machining.ngc import feed_count, program_text
 from rollerworm.machining.options import CuttingOptions
 from rollerworm.machining.simulate import machined_offsets
 from rollerworm.machining.toolpath import cycle_minutes, plan
 
-from conftest import SAMPLE, SAMPLES
-
 ISSUE_SAMPLES = ["paper-a75-z20", "z1-2", "left-hand", "split"]
 TOL = 0.002  # mm, the default --tolerance
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _design(name: str):
     return resolve(load_params(SAMPLES / f"{name}.toml"))
 
@@ -95,8 +97,11 @@ def flank_samples(design, flank: str, n: int, z_range=None, seed: int = 0):
         if z_range is None:
             keep = active_mask(design, p, flank, u)
         else:
-            keep = ((np.hypot(p[:, 0], p[:, 1]) <= design.tip_radius)
-                    & (p[:, 2] >= z_range[0]) & (p[:, 2] <= z_range[1]))
+            keep = (
+                (np.hypot(p[:, 0], p[:, 1]) <= design.tip_radius)
+                & (p[:, 2] >= z_range[0])
+                & (p[:, 2] <= z_range[1])
+            )
         # off the end chamfers of the point's section (a split worm's sections have four ends)
         z_lo, z_hi = design.flank_z_range(flank) if z_range is None else z_range
         to_end = np.minimum(p[:, 2] - z_lo, z_hi - p[:, 2])
@@ -108,6 +113,7 @@ def flank_samples(design, flank: str, n: int, z_range=None, seed: int = 0):
 
 
 # -- frames and kinematics ----------------------------------------------------------------------
+
 
 def test_worm_frame_lies_on_the_machine_at_a_zero_and_positive_a_is_right_handed_about_x():
     e = np.eye(3)
@@ -139,8 +145,14 @@ def test_cutter_on_the_path_touches_every_contact_point_at_the_roller_radius(nam
     turn = 2 * np.pi * start / d.z1  # start k is start 1 turned by 2 pi k / Z1 about z1
 
     def turned(v):
-        return np.stack([np.cos(turn) * v[:, 0] - np.sin(turn) * v[:, 1],
-                         np.sin(turn) * v[:, 0] + np.cos(turn) * v[:, 1], v[:, 2]], -1)
+        return np.stack(
+            [
+                np.cos(turn) * v[:, 0] - np.sin(turn) * v[:, 1],
+                np.sin(turn) * v[:, 0] + np.cos(turn) * v[:, 1],
+                v[:, 2],
+            ],
+            -1,
+        )
 
     for flank in "AB":
         m = worm_to_machine(turned(env.flank_points(u, phi1, flank)), a)
@@ -155,6 +167,7 @@ def test_cutter_on_the_path_touches_every_contact_point_at_the_roller_radius(nam
 
 
 # -- the interpolation bound --------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name", ["paper-a75-z20", "z1-2"])
 def test_interpolation_error_within_tolerance_at_the_step_and_beyond_it_at_twice_the_step(name):
@@ -189,16 +202,21 @@ def test_sagitta_bound_is_the_largest_chord_deviation_of_the_cutter_axis():
 
 # -- the simulator on a case with a known answer -------------------------------------------------
 
+
 def test_simulator_finds_the_known_cut_of_a_straight_slot():
     """A cutter of radius 5, end face at Z = 1, moved along X at Y = 0, A = 0: a slot
     |Y| <= 5, Z >= 1. Points beside and below it, measured along known lines."""
     positions = np.array([[-20.0, 0.0, 1.0, 0.0], [20.0, 0.0, 1.0, 0.0]])
     radii = np.array([5.0])
     # machine (X, Y, Z) = worm (z1, x1, y1): worm point (x1, y1, z1) = (Y, Z, X)
-    pts = np.array([[5.3, 3.0, 0.0],    # 0.3 beside the wall: s_b = +0.3 along -Y
-                    [4.8, 3.0, 2.0],    # 0.2 inside: s_b = -0.2
-                    [2.0, 0.6, 0.0],    # below the floor by 0.4, measured upwards
-                    [9.0, 3.0, 0.0]])   # far from the slot
+    pts = np.array(
+        [
+            [5.3, 3.0, 0.0],  # 0.3 beside the wall: s_b = +0.3 along -Y
+            [4.8, 3.0, 2.0],  # 0.2 inside: s_b = -0.2
+            [2.0, 0.6, 0.0],  # below the floor by 0.4, measured upwards
+            [9.0, 3.0, 0.0],
+        ]
+    )  # far from the slot
     dirs = np.array([[-1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [-1.0, 0, 0]])
     s = machined_offsets(pts, dirs, positions, radii, window=1.0)
     assert s[:3] == pytest.approx([0.3, -0.2, 0.4], abs=1e-12)
@@ -225,18 +243,26 @@ def test_blank_is_the_chamfered_tip_cylinder_with_the_split_neck():
     for name in ("paper-a75-z20", "split"):
         d = _design(name)
         tip, half, c = d.tip_radius, d.worm_length / 2, d.params.worm_chamfer
-        pts = np.array([[0, 0, -10], [tip - 1e-9, 0, -10], [tip + 1e-6, 0, -10],
-                        [0, tip - c / 2 - 1e-6, -(half - c / 2)],  # inside the chamfer cone
-                        [0, tip - c / 2 + 1e-3, -(half - c / 2)],  # cut away by the chamfer
-                        [0, 0, -half - 1e-6]])
+        pts = np.array(
+            [
+                [0, 0, -10],
+                [tip - 1e-9, 0, -10],
+                [tip + 1e-6, 0, -10],
+                [0, tip - c / 2 - 1e-6, -(half - c / 2)],  # inside the chamfer cone
+                [0, tip - c / 2 + 1e-3, -(half - c / 2)],  # cut away by the chamfer
+                [0, 0, -half - 1e-6],
+            ]
+        )
         assert in_blank(d, pts).tolist() == [True, True, False, True, False, False]
         if d.layout == "split":  # the gap holds the neck below the groove floor only
             g = d.split_gap / 2
-            assert in_blank(d, np.array([[0, 8.0, 0], [0, 9.5, 0], [0, 12, -g - 0.1]])).tolist() \
-                == [True, False, True]
+            assert in_blank(
+                d, np.array([[0, 8.0, 0], [0, 9.5, 0], [0, 12, -g - 0.1]])
+            ).tolist() == [True, False, True]
 
 
 # -- virtual machining ------------------------------------------------------------------------
+
 
 @pytest.fixture(scope="module")
 def paper_run(tmp_path_factory):
@@ -245,7 +271,7 @@ def paper_run(tmp_path_factory):
     return out
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _worm(name: str):
     """The B-rep worm of a sample (the worm alone: the proofs need no wheel)."""
     from rollerworm.cad.worm import build_worm
@@ -261,14 +287,16 @@ def machined(design, text: str, diameters: dict, points, directions, window=0.5)
 def test_virtual_machining_cuts_the_exact_flank_of_the_seed_worm(paper_run):
     d = _design("paper-a75-z20")
     text = (paper_run / "worm.ngc").read_text()
-    tools = {t["number"]: t["diameter_mm"]
-             for t in json.loads((paper_run / "machining.json").read_text())["tools"]}
+    tools = {
+        t["number"]: t["diameter_mm"]
+        for t in json.loads((paper_run / "machining.json").read_text())["tools"]
+    }
     for flank in "AB":
         p, m = flank_samples(d, flank, 2000, seed=11)
         s = machined(d, text, tools, p, m)
         assert np.isfinite(s).all()
-        assert np.abs(s).max() <= TOL, flank   # within the tolerance of eq. (22)
-        assert -s.min() <= TOL                 # nothing cut deeper
+        assert np.abs(s).max() <= TOL, flank  # within the tolerance of eq. (22)
+        assert -s.min() <= TOL  # nothing cut deeper
         # the error is the interpolation's, not zero: the simulation sees it
         assert np.abs(s).max() > 0.2 * TOL
     # the same program with a cutter 0.01 mm too large overcuts by that much: the check can fail
@@ -286,7 +314,7 @@ def test_roughing_with_a_smaller_cutter_leaves_the_stock_on_both_flanks():
     assert levels[-1] == pytest.approx(float(groove_floor(d, d.i21 * rough[-1].phi1).min()) + 0.3)
     text = program_text(tp)
     # replay the roughing part only (up to the tool change to the finishing cutter)
-    text = text[:text.index("T2 M6")]
+    text = text[: text.index("T2 M6")]
     assert tp.tools == {1: 13.0, 2: 14.0}
     for flank in "AB":
         p, m = flank_samples(d, flank, 300, seed=13)
@@ -306,8 +334,10 @@ def test_virtual_machining_matches_the_brep_worm(name, tmp_path):
     d = _design(name)
     assert main(["machine", str(SAMPLES / f"{name}.toml"), "--out", str(tmp_path), "--quiet"]) == 0
     text = (tmp_path / "worm.ngc").read_text()
-    tools = {t["number"]: t["diameter_mm"]
-             for t in json.loads((tmp_path / "machining.json").read_text())["tools"]}
+    tools = {
+        t["number"]: t["diameter_mm"]
+        for t in json.loads((tmp_path / "machining.json").read_text())["tools"]
+    }
     worm = _worm(name)
     for flank in "AB":
         p, m = flank_samples(d, flank, 2000, seed=21)
@@ -360,11 +390,10 @@ def test_the_simulated_worm_passes_check_at_the_tolerance(name):
     d = _design(name)
     tp = plan(d)
     text = program_text(tp)
-    finishing = "T9 M6\n" + text[text.index("(finishing pass"):]  # the finishing cutter, 2R
+    finishing = "T9 M6\n" + text[text.index("(finishing pass") :]  # the finishing cutter, 2R
     positions, radii = replay(finishing, {9: 2 * d.R})
     vertices, faces = tessellate(_worm(name), TOL / 2)
-    moved, s = machined_mesh(vertices, faces, positions, radii,
-                             in_blank=lambda p: in_blank(d, p))
+    moved, s = machined_mesh(vertices, faces, positions, radii, in_blank=lambda p: in_blank(d, p))
     assert np.isfinite(s).sum() > 0.5 * len(s)  # the groove's vertices were measured
 
     class Mesh:  # what rollerworm.check accepts: vertices and faces
@@ -378,6 +407,7 @@ def test_the_simulated_worm_passes_check_at_the_tolerance(name):
 
 
 # -- LinuxCNC's interpreter ---------------------------------------------------------------------
+
 
 def _rs274():
     path = shutil.which("rs274")
@@ -397,23 +427,30 @@ def test_linuxcnc_interpreter_runs_the_program_and_feeds_end_where_planned(name,
     d = _design(name)
     tp = plan(d, CuttingOptions(tool_diameter=2 * d.R - 1.0))  # two tools, two tool changes
     (tmp_path / "worm.ngc").write_text(program_text(tp))
-    (tmp_path / "tool.tbl").write_text("".join(f"T{n} P{n} D{dia:g} Z0 ;flat end mill\n"
-                                               for n, dia in tp.tools.items()))
-    run = subprocess.run([rs274, "-t", "tool.tbl", "-g", "worm.ngc"], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=120)
+    (tmp_path / "tool.tbl").write_text(
+        "".join(f"T{n} P{n} D{dia:g} Z0 ;flat end mill\n" for n, dia in tp.tools.items())
+    )
+    run = subprocess.run(
+        [rs274, "-t", "tool.tbl", "-g", "worm.ngc"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr
     assert "error" not in (run.stdout + run.stderr).lower()
     assert "PROGRAM_END" in run.stdout
     got = np.array([[float(v) for v in m.split(",")] for m in _FEED.findall(run.stdout)])
     want = np.array([m.position for m in tp.moves() if m.kind == "feed"])
     assert got.shape == (len(want), 6) and len(want) == tp.point_count()
-    assert np.abs(got[:, :3] - want[:, :3]).max() <= 1e-4   # mm
-    assert np.abs(got[:, 3] - want[:, 3]).max() <= 1e-4     # deg
-    assert np.all(got[:, 4:] == 0)                            # B and C untouched
+    assert np.abs(got[:, :3] - want[:, :3]).max() <= 1e-4  # mm
+    assert np.abs(got[:, 3] - want[:, 3]).max() <= 1e-4  # deg
+    assert np.all(got[:, 4:] == 0)  # B and C untouched
     assert run.stdout.count("CHANGE_TOOL(") == 2
 
 
 # -- the command ----------------------------------------------------------------------------------
+
 
 def test_machine_command_files_agree_with_the_program(paper_run):
     names = sorted(p.name for p in paper_run.iterdir())
@@ -422,8 +459,9 @@ def test_machine_command_files_agree_with_the_program(paper_run):
     text = (paper_run / "worm.ngc").read_text()
     assert data["program_points"] == feed_count(text) and data["program_bytes"] == len(text)
     # cutting time: the sum of the inverse-time feeds' minutes, read back from the file
-    minutes = sum(1 / float(line.params["F"]) for line in parse_gcode_lines(text)
-                  if line.command == ("G", 1))
+    minutes = sum(
+        1 / float(line.params["F"]) for line in parse_gcode_lines(text) if line.command == ("G", 1)
+    )
     assert data["feed_time_min"] == pytest.approx(minutes, rel=1e-4)
     # a second route to the finishing pass's time: the end-face centre's speed relative to the
     # blank, Envelope.relative_velocity of the roller-axis point at the floor, integrated
@@ -436,7 +474,8 @@ def test_machine_command_files_agree_with_the_program(paper_run):
     length = np.sum(0.5 * (speed[1:] + speed[:-1]) * np.diff(phi))
     moves = plan(d).moves()  # the finishing pass is last: its feeds, then the retract
     assert length / data["feed_mm_per_min"] == pytest.approx(
-        sum(m.minutes for m in moves[-len(fin.points):-1]), rel=2e-3)
+        sum(m.minutes for m in moves[-len(fin.points) : -1]), rel=2e-3
+    )
     assert data["interpolation_flank_error_mm"] <= data["tolerance_mm"] == TOL
     assert data["cycle_time_min"] > data["feed_time_min"] > 0
     setup = (paper_run / "setup.md").read_text()
@@ -445,21 +484,24 @@ def test_machine_command_files_agree_with_the_program(paper_run):
     assert "G93" in text and "M30" in text and text.startswith("%\n")
 
 
-@pytest.mark.parametrize("argv, option", [
-    (["--tool-diameter", "14.5"], "--tool-diameter"),
-    (["--tool-diameter", "0"], "--tool-diameter"),
-    (["--stepdown", "0"], "--stepdown"),
-    (["--stepdown", "-1"], "--stepdown"),
-    (["--tolerance", "0"], "--tolerance"),
-    (["--tolerance", "nan"], "--tolerance"),
-    (["--feed", "0.5"], "--feed"),
-    (["--feed", "20000"], "--feed"),
-    (["--rpm", "10"], "--rpm"),
-    (["--rpm", "inf"], "--rpm"),
-    (["--stock", "-0.1"], "--stock"),
-    (["--stock", "7"], "--stock"),
-    (["--feed", "fast"], "--feed"),
-])
+@pytest.mark.parametrize(
+    "argv, option",
+    [
+        (["--tool-diameter", "14.5"], "--tool-diameter"),
+        (["--tool-diameter", "0"], "--tool-diameter"),
+        (["--stepdown", "0"], "--stepdown"),
+        (["--stepdown", "-1"], "--stepdown"),
+        (["--tolerance", "0"], "--tolerance"),
+        (["--tolerance", "nan"], "--tolerance"),
+        (["--feed", "0.5"], "--feed"),
+        (["--feed", "20000"], "--feed"),
+        (["--rpm", "10"], "--rpm"),
+        (["--rpm", "inf"], "--rpm"),
+        (["--stock", "-0.1"], "--stock"),
+        (["--stock", "7"], "--stock"),
+        (["--feed", "fast"], "--feed"),
+    ],
+)
 def test_bad_machine_options_exit_2_with_one_line_and_no_files(argv, option, tmp_path, capsys):
     out = tmp_path / "o"
     assert main(["machine", str(SAMPLE), "--out", str(out), "--quiet", *argv]) == 2

@@ -5,14 +5,13 @@ from __future__ import annotations
 import re
 
 import pytest
+from conftest import SAMPLE
 
 from rollerworm.cli import main
 from rollerworm.cli.info import format_summary
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.summary import describe
-
-from conftest import SAMPLE
 
 
 def test_info_is_an_aligned_table_with_units_and_no_python_reprs(capsys):
@@ -25,7 +24,7 @@ def test_info_is_an_aligned_table_with_units_and_no_python_reprs(capsys):
     text = "\n".join(lines)
     for repr_mark in ("{", "}", "[", "]", "'", "None", "True", "False"):
         assert repr_mark not in text
-    by_label = {line[:min(column)].strip(): line[min(column):] for line in lines}
+    by_label = {line[: min(column)].strip(): line[min(column) :] for line in lines}
     assert by_label["worm length"] == f"{summary['worm_length_mm']:.4f} mm"
     assert by_label["roller working length"] == "9.55 .. 16.55 mm"
     assert by_label["rollers in mesh"] == "4 to 5"
@@ -36,15 +35,21 @@ def test_info_is_an_aligned_table_with_units_and_no_python_reprs(capsys):
 
 def test_info_lists_each_warning_on_its_own_line():
     summary = {"worm_length_mm": 10.0, "warnings": ["first thing", "second thing"]}
-    assert format_summary(summary) == ["worm length  10 mm", "warnings     first thing",
-                                       "             second thing"]
+    assert format_summary(summary) == [
+        "worm length  10 mm",
+        "warnings     first thing",
+        "             second thing",
+    ]
 
 
 def test_top_level_help_names_every_command_in_plain_text(capsys):
     with pytest.raises(SystemExit):  # argparse's help exits
         main(["--help"])
     out = capsys.readouterr().out
-    assert "Commands: info, build, check, analyze, sweep, tca, load, machine, explore." in out.replace("\n", " ")
+    assert (
+        "Commands: info, build, check, analyze, sweep, tca, load, machine, explore."
+        in out.replace("\n", " ")
+    )
     assert "``" not in out
 
 
@@ -58,7 +63,11 @@ def test_analyze_prints_full_column_names_with_units(tmp_path, capsys):
     assert main(["analyze", str(SAMPLE), "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out.splitlines()
     assert out[1].split("  ")[0] == "pair"
-    for head in ("wheel angle (deg)", "induced normal curvature (1/mm)",
-                 "lubrication angle (deg)", "relative entrainment velocity (mm/s)",
-                 "sliding velocity (mm/s)"):
+    for head in (
+        "wheel angle (deg)",
+        "induced normal curvature (1/mm)",
+        "lubrication angle (deg)",
+        "relative entrainment velocity (mm/s)",
+        "sliding velocity (mm/s)",
+    ):
         assert head in out[1]

@@ -6,26 +6,39 @@ import math
 
 import numpy as np
 import pytest
+from cad_samples import SAMPLES_DIR, worm_of
 
 from rollerworm.geometry import mounting
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.summary import describe
-from cad_samples import SAMPLES_DIR, worm_of
 
 PAPER = SAMPLES_DIR / "paper-a75-z20.toml"
 BORE = ("worm_bore_diameter=8",)
 
 
 # DIN 6885-1 (1968), table 1, typed from the standard: d over..up to -> b, h, t1, t2 (mm)
-@pytest.mark.parametrize("d, row", [
-    (6.01, (2, 2, 1.2, 1.0)), (8.0, (2, 2, 1.2, 1.0)), (8.01, (3, 3, 1.8, 1.4)),
-    (10.0, (3, 3, 1.8, 1.4)), (12.0, (4, 4, 2.5, 1.8)), (17.0, (5, 5, 3.0, 2.3)),
-    (22.0, (6, 6, 3.5, 2.8)), (22.5, (8, 7, 4.0, 3.3)), (30.0, (8, 7, 4.0, 3.3)),
-    (30.01, (10, 8, 5.0, 3.3)), (44.0, (12, 8, 5.0, 3.3)), (58.0, (16, 10, 6.0, 4.3)),
-    (95.0, (25, 14, 9.0, 5.4)), (95.5, (28, 16, 10.0, 6.4)), (230.0, (50, 28, 17.0, 11.4)),
-])
+@pytest.mark.parametrize(
+    "d, row",
+    [
+        (6.01, (2, 2, 1.2, 1.0)),
+        (8.0, (2, 2, 1.2, 1.0)),
+        (8.01, (3, 3, 1.8, 1.4)),
+        (10.0, (3, 3, 1.8, 1.4)),
+        (12.0, (4, 4, 2.5, 1.8)),
+        (17.0, (5, 5, 3.0, 2.3)),
+        (22.0, (6, 6, 3.5, 2.8)),
+        (22.5, (8, 7, 4.0, 3.3)),
+        (30.0, (8, 7, 4.0, 3.3)),
+        (30.01, (10, 8, 5.0, 3.3)),
+        (44.0, (12, 8, 5.0, 3.3)),
+        (58.0, (16, 10, 6.0, 4.3)),
+        (95.0, (25, 14, 9.0, 5.4)),
+        (95.5, (28, 16, 10.0, 6.4)),
+        (230.0, (50, 28, 17.0, 11.4)),
+    ],
+)
 def test_din6885_rows_at_their_range_boundaries(d, row):
     # "over d_lo up to d_hi": the upper bound belongs to the row, the lower one does not
     got = mounting.din6885_row(d)
@@ -38,10 +51,20 @@ def test_din6885_has_no_row_outside_6_to_230_mm(d):
     assert mounting.din6885_row(d) is None
 
 
-@pytest.mark.parametrize("bore, size, drill", [
-    (8.0, 4.0, 3.3), (7.9, 3.0, 2.5), (6.0, 3.0, 2.5), (10.0, 5.0, 4.2), (12.0, 6.0, 5.0),
-    (16.0, 8.0, 6.8), (3.2, 1.6, 1.25), (48.0, 24.0, 21.0), (200.0, 24.0, 21.0),
-])
+@pytest.mark.parametrize(
+    "bore, size, drill",
+    [
+        (8.0, 4.0, 3.3),
+        (7.9, 3.0, 2.5),
+        (6.0, 3.0, 2.5),
+        (10.0, 5.0, 4.2),
+        (12.0, 6.0, 5.0),
+        (16.0, 8.0, 6.8),
+        (3.2, 1.6, 1.25),
+        (48.0, 24.0, 21.0),
+        (200.0, 24.0, 21.0),
+    ],
+)
 def test_set_screw_is_the_largest_iso_size_up_to_half_the_bore(bore, size, drill):
     # tap drills of ISO 2306 for the coarse threads of ISO 261
     assert mounting.setscrew_size(bore)[::2] == (size, drill)
@@ -74,8 +97,9 @@ def _worm_volume(*overrides, sample="paper-a75-z20"):
     return sf.volume(worm_of(sample, tuple(overrides)))
 
 
-@pytest.mark.parametrize("sample", ["paper-a75-z20",
-                                    pytest.param("split", marks=pytest.mark.proof)])
+@pytest.mark.parametrize(
+    "sample", ["paper-a75-z20", pytest.param("split", marks=pytest.mark.proof)]
+)
 def test_worm_keyway_removes_the_analytic_prism(sample):
     design = _design(*BORE, path=SAMPLES_DIR / f"{sample}.toml")
     plain = _worm_volume(*BORE, sample=sample)
@@ -114,8 +138,14 @@ def test_set_screw_worm_passes_the_worm_audit():
     from rollerworm.cad.audit import audit_worm
 
     overrides = (*BORE, "worm_bore_feature=setscrew")
-    result = audit_worm(_design(*overrides), worm_of("paper-a75-z20", overrides),
-                        flank_points=150, seed=3, step=True, stl_tolerance=0.01)
+    result = audit_worm(
+        _design(*overrides),
+        worm_of("paper-a75-z20", overrides),
+        flank_points=150,
+        seed=3,
+        step=True,
+        stl_tolerance=0.01,
+    )
     assert result.passed, result.failures
     assert result.valid and result.solids == 1 and result.stl_open_edges == 0
 
@@ -129,30 +159,61 @@ def test_wheel_hub_keyway_removes_the_analytic_prism():
     # 16 mm bore: DIN 6885-1 row 12..17, b = 5, t2 = 2.3 mm, through disk and hub (2 x 1.5 R)
     expected = _keyway_area(8.0, 5.0, 2.3) * 2 * 1.5 * 7.0
     assert sf.volume(plain.disk) - sf.volume(keyed.disk) == pytest.approx(expected, rel=1e-6)
-    assert [sf.volume(s) for s in keyed.rollers[:2]] == \
-        pytest.approx([sf.volume(s) for s in plain.rollers[:2]], rel=1e-12)
+    assert [sf.volume(s) for s in keyed.rollers[:2]] == pytest.approx(
+        [sf.volume(s) for s in plain.rollers[:2]], rel=1e-12
+    )
 
 
-@pytest.mark.parametrize("overrides, name, words", [
-    (["worm_bore_feature=keyway"], "worm_bore_feature", "needs a bore"),
-    (["wheel_bore_diameter=0", "wheel_bore_feature=keyway"], "wheel_bore_feature", "needs a bore"),
-    ([*BORE, "worm_bore_feature=keyway", "worm_keyway_depth=3"], "worm_keyway_depth",
-     "thin a wall"),
-    (["worm_bore_diameter=12.5", "worm_bore_feature=keyway"], "worm_bore_diameter",
-     "thin a wall"),
-    (["wheel_bore_feature=keyway"], "wheel_bore_diameter", "hub radius"),
-    ([*BORE, "worm_bore_feature=keyway", "worm_keyway_width=8"], "worm_keyway_width",
-     "not narrower than the bore"),
-    (["wheel_bore_diameter=5", "wheel_bore_feature=keyway"], "wheel_bore_diameter", "DIN 6885-1"),
-    ([*BORE, "worm_bore_feature=flat", "worm_flat_depth=2.5"], "worm_flat_depth", "too deep"),
-    ([*BORE, "worm_bore_feature=flat", "worm_keyway_width=3"], "worm_keyway_width", "is set but"),
-    ([*BORE, "worm_bore_feature=setscrew", "worm_setscrew_size=3.5"], "worm_setscrew_size",
-     "ISO 261"),
-    (["worm_bore_diameter=12", "worm_bore_feature=setscrew"], "worm_bore_diameter", "thread"),
-    ([*BORE, "worm_bore_feature=setscrew", "worm_setscrew_size=5"], "worm_setscrew_size",
-     "thread"),
-    (["worm_bore_diameter=3", "worm_bore_feature=setscrew"], "worm_bore_diameter", "too small"),
-])
+@pytest.mark.parametrize(
+    "overrides, name, words",
+    [
+        (["worm_bore_feature=keyway"], "worm_bore_feature", "needs a bore"),
+        (
+            ["wheel_bore_diameter=0", "wheel_bore_feature=keyway"],
+            "wheel_bore_feature",
+            "needs a bore",
+        ),
+        (
+            [*BORE, "worm_bore_feature=keyway", "worm_keyway_depth=3"],
+            "worm_keyway_depth",
+            "thin a wall",
+        ),
+        (
+            ["worm_bore_diameter=12.5", "worm_bore_feature=keyway"],
+            "worm_bore_diameter",
+            "thin a wall",
+        ),
+        (["wheel_bore_feature=keyway"], "wheel_bore_diameter", "hub radius"),
+        (
+            [*BORE, "worm_bore_feature=keyway", "worm_keyway_width=8"],
+            "worm_keyway_width",
+            "not narrower than the bore",
+        ),
+        (
+            ["wheel_bore_diameter=5", "wheel_bore_feature=keyway"],
+            "wheel_bore_diameter",
+            "DIN 6885-1",
+        ),
+        ([*BORE, "worm_bore_feature=flat", "worm_flat_depth=2.5"], "worm_flat_depth", "too deep"),
+        (
+            [*BORE, "worm_bore_feature=flat", "worm_keyway_width=3"],
+            "worm_keyway_width",
+            "is set but",
+        ),
+        (
+            [*BORE, "worm_bore_feature=setscrew", "worm_setscrew_size=3.5"],
+            "worm_setscrew_size",
+            "ISO 261",
+        ),
+        (["worm_bore_diameter=12", "worm_bore_feature=setscrew"], "worm_bore_diameter", "thread"),
+        (
+            [*BORE, "worm_bore_feature=setscrew", "worm_setscrew_size=5"],
+            "worm_setscrew_size",
+            "thread",
+        ),
+        (["worm_bore_diameter=3", "worm_bore_feature=setscrew"], "worm_bore_diameter", "too small"),
+    ],
+)
 def test_bore_features_that_leave_too_little_are_refused_naming_the_key(overrides, name, words):
     with pytest.raises(DesignError) as err:
         _design(*overrides)
@@ -164,14 +225,19 @@ def test_bore_features_that_leave_too_little_are_refused_naming_the_key(override
 def test_set_screw_wider_than_the_groove_is_refused():
     # z1-2: R = 4.5 mm; a 12 mm bore takes M6, whose 5 mm tap drill would cut the flanks
     with pytest.raises(DesignError) as err:
-        _design("worm_bore_diameter=12", "worm_bore_feature=setscrew",
-                path=SAMPLES_DIR / "z1-2.toml")
+        _design(
+            "worm_bore_diameter=12", "worm_bore_feature=setscrew", path=SAMPLES_DIR / "z1-2.toml"
+        )
     assert err.value.parameter == "worm_bore_diameter" and "break a flank" in str(err.value)
 
 
 def test_keyway_outside_the_table_is_accepted_with_both_sizes_given():
-    design = _design("wheel_bore_diameter=5", "wheel_bore_feature=keyway",
-                     "wheel_keyway_width=1.5", "wheel_keyway_depth=0.8")
+    design = _design(
+        "wheel_bore_diameter=5",
+        "wheel_bore_feature=keyway",
+        "wheel_keyway_width=1.5",
+        "wheel_keyway_depth=0.8",
+    )
     f = mounting.wheel_feature(design)
     assert (f.width, f.depth, f.row, f.rule) == (1.5, 0.8, None, "override")
 
@@ -179,11 +245,18 @@ def test_keyway_outside_the_table_is_accepted_with_both_sizes_given():
 def test_describe_holds_the_resolved_features(sample_design):
     assert describe(sample_design)["worm_bore_feature"] == {"kind": "none"}
     assert describe(sample_design)["wheel_bore_feature"] == {"kind": "none"}
-    info = describe(_design(*BORE, "worm_bore_feature=keyway", "wheel_bore_diameter=16",
-                            "wheel_bore_feature=keyway"))
+    info = describe(
+        _design(
+            *BORE, "worm_bore_feature=keyway", "wheel_bore_diameter=16", "wheel_bore_feature=keyway"
+        )
+    )
     worm, wheel = info["worm_bore_feature"], info["wheel_bore_feature"]
-    assert (worm["kind"], worm["width_mm"], worm["depth_mm"], worm["bottom_radius_mm"]) == \
-        ("keyway", 2.0, 1.0, 5.0)
+    assert (worm["kind"], worm["width_mm"], worm["depth_mm"], worm["bottom_radius_mm"]) == (
+        "keyway",
+        2.0,
+        1.0,
+        5.0,
+    )
     assert worm["key_mm"] == [2.0, 2.0] and worm["shaft_keyseat_depth_t1_mm"] == 1.2
     assert worm["length_mm"] == pytest.approx(info["worm_length_mm"])
     assert (wheel["width_mm"], wheel["depth_mm"], wheel["din6885_row_mm"]) == (5.0, 2.3, [12, 17])

@@ -38,11 +38,20 @@ def source_modules() -> set[str]:
 def wheel(tmp_path_factory) -> Path:
     # built from a copy, so setuptools' build/ and egg-info folders stay out of the checkout
     tree = tmp_path_factory.mktemp("tree") / "rollerworm"
-    shutil.copytree(ROOT, tree, ignore=shutil.ignore_patterns(
-        ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", "out*", ".hypothesis"))
+    shutil.copytree(
+        ROOT,
+        tree,
+        ignore=shutil.ignore_patterns(
+            ".git", ".venv", "build", "dist", "*.egg-info", "__pycache__", "out*", ".hypothesis"
+        ),
+    )
     out = tmp_path_factory.mktemp("wheel")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out),
-                    str(tree)], check=True, capture_output=True, timeout=600)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(out), str(tree)],
+        check=True,
+        capture_output=True,
+        timeout=600,
+    )
     (path,) = out.glob("rollerworm-*.whl")
     return path
 
@@ -56,18 +65,30 @@ def test_the_wheel_ships_every_module_of_every_layer(wheel):
     shipped = {m.removesuffix(".__init__") for m in wheel_modules(wheel)}
     wanted = {m.removesuffix(".__init__") for m in source_modules()}
     assert wanted - shipped == set()
-    assert {"rollerworm.geometry.envelope", "rollerworm.cad.worm", "rollerworm.checker.cycle",
-            "rollerworm.export.glb", "rollerworm.pipelines.build", "rollerworm.cli"} <= shipped
+    assert {
+        "rollerworm.geometry.envelope",
+        "rollerworm.cad.worm",
+        "rollerworm.checker.cycle",
+        "rollerworm.export.glb",
+        "rollerworm.pipelines.build",
+        "rollerworm.cli",
+    } <= shipped
 
 
 def unlinked_layers(root: Path) -> set[str]:
     """Top-level folders of ``root`` holding an ``__init__.py`` that ``root/rollerworm`` does
     not link in (``rollerworm/NAME -> ../NAME``): layers the package would not ship."""
-    layers = {init.parent.name for init in root.glob("*/__init__.py")
-              if init.parent.name not in NOT_PACKAGED | {"rollerworm"}
-              and not init.parent.name.startswith(".")}
-    linked = {p.name for p in (root / "rollerworm").iterdir()
-              if p.is_symlink() and p.resolve() == (root / p.name).resolve()}
+    layers = {
+        init.parent.name
+        for init in root.glob("*/__init__.py")
+        if init.parent.name not in NOT_PACKAGED | {"rollerworm"}
+        and not init.parent.name.startswith(".")
+    }
+    linked = {
+        p.name
+        for p in (root / "rollerworm").iterdir()
+        if p.is_symlink() and p.resolve() == (root / p.name).resolve()
+    }
     return layers - linked
 
 
@@ -87,18 +108,40 @@ def test_a_layer_folder_without_a_link_is_reported_missing(tmp_path):
 
 def test_installed_wheel_imports_and_runs_without_the_checkout(wheel, tmp_path):
     site = tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target",
-                    str(site), str(wheel)], check=True, capture_output=True, timeout=300)
-    code = ("import importlib, sys, rollerworm\n"
-            f"names = {sorted(m.removesuffix('.__init__') for m in wheel_modules(wheel))!r}\n"
-            "files = [importlib.import_module(n).__file__ for n in names "
-            "if not n.endswith('__main__')]\n"
-            f"assert all(f.startswith({str(site)!r}) for f in files), files\n"
-            "from rollerworm.cli import main\n"
-            f"sys.exit(main(['info', {str(ROOT / 'samples' / 'paper-a75-z20.toml')!r}, '--json']))\n")
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--no-deps",
+            "-q",
+            "--target",
+            str(site),
+            str(wheel),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=300,
+    )
+    code = (
+        "import importlib, sys, rollerworm\n"
+        f"names = {sorted(m.removesuffix('.__init__') for m in wheel_modules(wheel))!r}\n"
+        "files = [importlib.import_module(n).__file__ for n in names "
+        "if not n.endswith('__main__')]\n"
+        f"assert all(f.startswith({str(site)!r}) for f in files), files\n"
+        "from rollerworm.cli import main\n"
+        f"sys.exit(main(['info', {str(ROOT / 'samples' / 'paper-a75-z20.toml')!r}, '--json']))\n"
+    )
     env = {**os.environ, "PYTHONPATH": str(site)}
-    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
-                          capture_output=True, text=True, timeout=300)
+    proc = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert proc.returncode == 0, proc.stderr
     assert '"worm_length_mm": 100.6' in proc.stdout
 

@@ -5,12 +5,11 @@ import subprocess
 import sys
 
 import pytest
+from conftest import SAMPLE
 
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import DriveParams, load_params, parse_override
-
-from conftest import SAMPLE
+from rollerworm.geometry.rules import resolve
 
 
 def test_sample_loads_with_the_papers_values(sample_params):
@@ -87,8 +86,10 @@ def test_missing_required_key_is_named(tmp_path):
         load_params(cfg)
 
 
-@pytest.mark.parametrize("text, words", [("centre_distance = = 1\n", "not valid TOML"),
-                                         ("[drive]\ncentre_distance = 75\n", "tables")])
+@pytest.mark.parametrize(
+    "text, words",
+    [("centre_distance = = 1\n", "not valid TOML"), ("[drive]\ncentre_distance = 75\n", "tables")],
+)
 def test_malformed_file_is_one_clear_error(tmp_path, text, words):
     cfg = tmp_path / "d.toml"
     cfg.write_text(text)
@@ -102,35 +103,59 @@ def test_params_are_frozen(sample_params):
     assert "roller_radius" in DriveParams.keys()
 
 
-@pytest.mark.parametrize("args, words", [
-    (["--set", "roller_count=20.5"], "roller_count"),
-    (["--set", "roller_radius=12"], "roller_radius"),
-    (["--set", "nonsense"], "key=value"),
-    (["--bogus"], "unrecognized"),
-])
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--set", "roller_count=20.5"], "roller_count"),
+        (["--set", "roller_radius=12"], "roller_radius"),
+        (["--set", "nonsense"], "key=value"),
+        (["--bogus"], "unrecognized"),
+    ],
+)
 def test_cli_info_exits_2_with_one_line_and_no_traceback(args, words):
-    res = subprocess.run([sys.executable, "-m", "rollerworm.cli", "info", str(SAMPLE), *args],
-                         capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-m", "rollerworm.cli", "info", str(SAMPLE), *args],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 2
     lines = res.stderr.strip().splitlines()
     assert len(lines) == 1 and words in lines[0] and "Traceback" not in res.stderr
 
 
 def test_cli_missing_config_file_exits_2():
-    res = subprocess.run([sys.executable, "-m", "rollerworm.cli", "info", "/no/such.toml"],
-                         capture_output=True, text=True)
+    res = subprocess.run(
+        [sys.executable, "-m", "rollerworm.cli", "info", "/no/such.toml"],
+        capture_output=True,
+        text=True,
+    )
     assert res.returncode == 2 and "does not exist" in res.stderr
 
 
 def test_cli_info_json_has_the_stable_keys():
     import json
-    res = subprocess.run([sys.executable, "-m", "rollerworm.cli", "info", str(SAMPLE), "--json",
-                          "--quiet"], capture_output=True, text=True, check=True)
+
+    res = subprocess.run(
+        [sys.executable, "-m", "rollerworm.cli", "info", str(SAMPLE), "--json", "--quiet"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     info = json.loads(res.stdout)
-    for key in ("centre_distance_mm", "roller_radius_mm", "worm_starts", "roller_count",
-                "roller_working_length_mm", "worm_tip_radius_mm", "worm_root_radius_mm",
-                "worm_length_mm", "wheel_working_angle_deg", "rollers_in_mesh",
-                "undercut_margin_mm", "layout"):
+    for key in (
+        "centre_distance_mm",
+        "roller_radius_mm",
+        "worm_starts",
+        "roller_count",
+        "roller_working_length_mm",
+        "worm_tip_radius_mm",
+        "worm_root_radius_mm",
+        "worm_length_mm",
+        "wheel_working_angle_deg",
+        "rollers_in_mesh",
+        "undercut_margin_mm",
+        "layout",
+    ):
         assert key in info
     assert info["roller_working_length_mm"] == pytest.approx([9.55, 16.55])
     assert info["rollers_in_mesh"] == {"min": 4, "max": 5}

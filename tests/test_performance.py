@@ -17,19 +17,25 @@ import numpy as np
 import pytest
 
 from rollerworm.geometry import meshing
-from rollerworm.geometry.rules import resolve
 from rollerworm.geometry.envelope import Envelope
 from rollerworm.geometry.errors import DesignError
 from rollerworm.geometry.params import params_from_mapping
 from rollerworm.geometry.performance import analyze_mesh, point_quantities, rolling_spin
+from rollerworm.geometry.rules import resolve
 
 DESIGNS = {
     "paper a75 z20 R7": dict(centre_distance=75.0, roller_count=20, roller_radius=7.0),
     "a110 z30 R9": dict(centre_distance=110.0, roller_count=30, roller_radius=9.0),
-    "a75 z1=2 z40 R5": dict(centre_distance=75.0, worm_starts=2, roller_count=40,
-                            roller_radius=5.0),
-    "a60 z24 R5 k0.25 left": dict(centre_distance=60.0, roller_count=24, roller_radius=5.0,
-                                  throat_coefficient=0.25, hand="left"),
+    "a75 z1=2 z40 R5": dict(
+        centre_distance=75.0, worm_starts=2, roller_count=40, roller_radius=5.0
+    ),
+    "a60 z24 R5 k0.25 left": dict(
+        centre_distance=60.0,
+        roller_count=24,
+        roller_radius=5.0,
+        throat_coefficient=0.25,
+        hand="left",
+    ),
 }
 
 
@@ -53,6 +59,7 @@ def _zone_samples(design, count, rng):
 
 # --- calibration -------------------------------------------------------------------------
 
+
 def test_calibration_point_to_four_digits():
     env = Envelope(75.0, 1 / 20, 7.0)
     assert math.degrees(env.theta(12.0, 0.0, "A")) == pytest.approx(107.35, abs=0.005)
@@ -62,6 +69,7 @@ def test_calibration_point_to_four_digits():
 
 
 # --- induced curvature against the gap between the two surfaces ------------------------------
+
 
 def _worm_line_hits(env, flank, u0, p0, base, q, n, s):
     """t such that flank_points(u, phi1) = base + s q + t n, by Newton from (u0, p0, 0)."""
@@ -95,7 +103,7 @@ def _roller_line_hits(env, phi1, phi2, base, q, n, s):
     m = perp(np.broadcast_to(n[:, None, :], w.shape))
     a2 = np.einsum("...i,...i", m, m)
     b2 = 2 * np.einsum("...i,...i", w, m)
-    c2 = np.einsum("...i,...i", w, w) - env.R ** 2
+    c2 = np.einsum("...i,...i", w, w) - env.R**2
     disc = np.sqrt(b2 * b2 - 4 * a2 * c2)
     # numerically stable roots; keep the one nearest t = 0
     qq = -0.5 * (b2 + np.sign(b2) * disc)
@@ -118,9 +126,10 @@ def test_induced_curvature_equals_gap_fit_at_random_points_of_four_designs(desig
             t_hat = r_u / np.linalg.norm(r_u, axis=-1, keepdims=True)
             q = np.cross(n, t_hat)
             ss = np.broadcast_to(s, (u.size, s.size))
-            gap = (_worm_line_hits(env, flank, u, p, base, q, n, ss)
-                   - _roller_line_hits(env, p, phi2, base, q, n, ss))
-            basis = np.stack([s ** k for k in range(2, 7)], axis=1)
+            gap = _worm_line_hits(env, flank, u, p, base, q, n, ss) - _roller_line_hits(
+                env, p, phi2, base, q, n, ss
+            )
+            basis = np.stack([s**k for k in range(2, 7)], axis=1)
             coef = np.linalg.lstsq(basis, gap.T, rcond=None)[0]
             k_gap = np.abs(2 * coef[0])
             k = point_quantities(env, u, phi2, flank)["induced_curvature"]
@@ -132,11 +141,16 @@ def test_induced_curvature_equals_gap_fit_at_random_points_of_four_designs(desig
 
 # --- lubrication angle, sliding and entrainment from finite differences ------------------------
 
+
 def _fd_roller_velocity(env, u, phi1, phi2, flank, spin=0.0, dt=1e-5):
     """Velocity (S1) of the roller material point at the contact, by central differences."""
     th = env.theta(u, phi2, flank)
-    pos = [env.to_worm(env.roller_point(th + sgn * spin * dt, u), phi1 + sgn * dt,
-                       phi2 + sgn * env.i21 * dt) for sgn in (1, -1)]
+    pos = [
+        env.to_worm(
+            env.roller_point(th + sgn * spin * dt, u), phi1 + sgn * dt, phi2 + sgn * env.i21 * dt
+        )
+        for sgn in (1, -1)
+    ]
     return (pos[0] - pos[1]) / (2 * dt)
 
 
@@ -167,8 +181,7 @@ def test_lubrication_angle_and_sliding_match_finite_difference_kinematics(design
             q = point_quantities(env, u, phi2, flank)
             assert np.all((q["lubrication_angle"] >= 0) & (q["lubrication_angle"] <= 90))
             np.testing.assert_allclose(q["lubrication_angle"], mu_ref, atol=1e-5)
-            np.testing.assert_allclose(q["sliding_velocity"], np.linalg.norm(v, axis=-1),
-                                       rtol=1e-8)
+            np.testing.assert_allclose(q["sliding_velocity"], np.linalg.norm(v, axis=-1), rtol=1e-8)
 
 
 def _tracked_contact_velocity(env, u, phi1, phi2, flank, t_hat, dt=1e-5):
@@ -180,8 +193,14 @@ def _tracked_contact_velocity(env, u, phi1, phi2, flank, t_hat, dt=1e-5):
         args = (phi1 + sgn * dt, phi2 + sgn * env.i21 * dt, flank)
         for _ in range(8):  # the point of the moved line in the plane through P normal to t
             g = np.einsum("...i,...i", env.contact_point(w, *args) - base, t_hat)
-            dg = np.einsum("...i,...i", env.contact_point(w + 1e-6, *args)
-                           - env.contact_point(w - 1e-6, *args), t_hat) / 2e-6
+            dg = (
+                np.einsum(
+                    "...i,...i",
+                    env.contact_point(w + 1e-6, *args) - env.contact_point(w - 1e-6, *args),
+                    t_hat,
+                )
+                / 2e-6
+            )
             w = w - g / dg
         moved.append(env.contact_point(w, *args))
     return (moved[0] - moved[1]) / (2 * dt)
@@ -221,13 +240,23 @@ def test_rolling_spin_cancels_circumferential_sliding_at_mid_line(designs):
         q = point_quantities(env, u_mid, line.phi2, line.flank, line.spin)
         assert float(q["sliding_velocity"]) == pytest.approx(np.linalg.norm(v), rel=1e-7)
     assert rolling_spin(env, 12.0, 0.0, "A") == pytest.approx(
-        -np.dot(_fd_roller_velocity(env, np.array(12.0), 0.0, 0.0, "A"),
-                env.vector_to_worm(np.array([-np.sin(env.theta(12.0, 0.0, "A")),
-                                             np.cos(env.theta(12.0, 0.0, "A")), 0.0]),
-                                   0.0, 0.0)) / env.R, rel=1e-8)
+        -np.dot(
+            _fd_roller_velocity(env, np.array(12.0), 0.0, 0.0, "A"),
+            env.vector_to_worm(
+                np.array(
+                    [-np.sin(env.theta(12.0, 0.0, "A")), np.cos(env.theta(12.0, 0.0, "A")), 0.0]
+                ),
+                0.0,
+                0.0,
+            ),
+        )
+        / env.R,
+        rel=1e-8,
+    )
 
 
 # --- pairs in mesh -----------------------------------------------------------------------------
+
 
 def test_pairs_are_the_rollers_in_mesh_numbered_from_entry(designs):
     design = designs["paper a75 z20 R7"]
@@ -246,10 +275,13 @@ def test_pairs_are_the_rollers_in_mesh_numbered_from_entry(designs):
         assert [by_pair[k] for k in sorted(by_pair)] == list(expected)
 
 
-@pytest.mark.parametrize("kwargs, name", [
-    (dict(phi1=float("nan")), "phi1"),
-    (dict(roller_spin="sliding"), "roller_spin"),
-])
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(phi1=float("nan")), "phi1"),
+        (dict(roller_spin="sliding"), "roller_spin"),
+    ],
+)
 def test_bad_analysis_input_names_the_argument(designs, kwargs, name):
     with pytest.raises(DesignError) as err:
         analyze_mesh(designs["paper a75 z20 R7"], **kwargs)

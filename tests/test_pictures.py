@@ -18,8 +18,14 @@ RED, BLUE = (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)
 def _box(lo, hi):
     """Axis-aligned box, triangles wound outwards."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    v = np.array([[(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
-                  for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    v = np.array(
+        [
+            [(lo, hi)[i][0], (lo, hi)[j][1], (lo, hi)[k][2]]
+            for i in (0, 1)
+            for j in (0, 1)
+            for k in (0, 1)
+        ]
+    )
     quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
     t = np.array([tri for a, b, c, d in quads for tri in ((a, b, c), (a, c, d))])
     return v, t
@@ -27,14 +33,16 @@ def _box(lo, hi):
 
 def _sphere(centre, radius, n=24):
     """UV sphere, triangles wound outwards."""
-    th, ph = np.meshgrid(np.linspace(0, np.pi, n + 1), np.linspace(0, 2 * np.pi, 2 * n + 1),
-                         indexing="ij")
+    th, ph = np.meshgrid(
+        np.linspace(0, np.pi, n + 1), np.linspace(0, 2 * np.pi, 2 * n + 1), indexing="ij"
+    )
     v = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.cos(th)], -1)
     v = (radius * v + centre).reshape(-1, 3)
     idx = np.arange(len(v)).reshape(n + 1, 2 * n + 1)
     a, b, c, d = idx[:-1, :-1], idx[1:, :-1], idx[1:, 1:], idx[:-1, 1:]
-    t = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3),
-                        np.stack([a, c, d], -1).reshape(-1, 3)])
+    t = np.concatenate(
+        [np.stack([a, b, c], -1).reshape(-1, 3), np.stack([a, c, d], -1).reshape(-1, 3)]
+    )
     t = t[(t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])]
     # outward: the normal of each triangle points away from the centre
     p = v[t]
@@ -50,8 +58,10 @@ CENTRE, SIDE, CORNER = (30, 30), (30, 45), (2, 2)  # (row, column): x = 0, x = 1
 
 
 def _scene(box_z, sphere_z):
-    return [Part(*_box((-1, -1, box_z), (1, 1, box_z + 1)), RED),
-            Part(*_sphere(np.array([0, 0, sphere_z]), 2.0), BLUE)]
+    return [
+        Part(*_box((-1, -1, box_z), (1, 1, box_z + 1)), RED),
+        Part(*_sphere(np.array([0, 0, sphere_z]), 2.0), BLUE),
+    ]
 
 
 @pytest.mark.parametrize("order", [1, -1])
@@ -81,9 +91,9 @@ def test_a_section_removes_the_near_side_and_shows_the_cut_darker():
 
 
 def test_sample_preview_shows_the_rollers_in_mesh_and_names_the_design(tmp_path):
+    from cad_samples import built
     from matplotlib.image import imread
 
-    from cad_samples import built
     from rollerworm.export.png import write_png
     from rollerworm.figures import preview
     from rollerworm.figures.canvas import png_bytes
@@ -96,13 +106,13 @@ def test_sample_preview_shows_the_rollers_in_mesh_and_names_the_design(tmp_path)
     write_png(tmp_path / "preview.png", png_bytes(fig, dpi=preview.DPI))
     image = imread(tmp_path / "preview.png")[..., :3]
     w1, w2 = preview.PANEL_INCHES["whole"][0], preview.PANEL_INCHES["mesh"][0]
-    close_up = image[:, round(image.shape[1] * w1 / (w1 + w2)):]
+    close_up = image[:, round(image.shape[1] * w1 / (w1 + w2)) :]
     r, g, b = close_up[..., 0], close_up[..., 1], close_up[..., 2]
     orange = ((r - b > 0.3) & (r > g) & (g > b)).sum()
     # at least three rollers in mesh, each showing a quarter of its end face, with the worm's
     # length spread over no more than 1.2 panel widths
     px_per_mm = close_up.shape[1] / (1.2 * design.worm_length)
-    assert orange > 3 * math.pi * design.R ** 2 / 4 * px_per_mm ** 2
+    assert orange > 3 * math.pi * design.R**2 / 4 * px_per_mm**2
     # the whole drive: every roller not behind the worm shows (the worm hides at most 5)
     meshes = preview.placed_meshes(model, preview.tolerance(design))
     frames = preview.render_panels(design, meshes, supersample=1)
@@ -115,9 +125,13 @@ def test_sample_preview_shows_the_rollers_in_mesh_and_names_the_design(tmp_path)
 STEP = 18.0  # deg, roller pitch of Z2 = 20
 # the paper's roller_radius sweep at phi1 = 0 (wheel angles of the rollers in mesh, deg, per
 # flank) and its rollers in mesh; at R = 7 a fourth roller (36 deg) meshes on flank B
-SWEEP = {5: ([-18, 0, 18], [-18, 0, 18], 3), 6: ([-18, 0, 18], [-18, 0, 18], 3),
-         7: ([-18, 0, 18], [-18, 0, 18, 36], 4), 8: ([-18, 0, 18], [-18, 0, 18], 3),
-         9: ([-18, 0], [0, 18], 3)}
+SWEEP = {
+    5: ([-18, 0, 18], [-18, 0, 18], 3),
+    6: ([-18, 0, 18], [-18, 0, 18], 3),
+    7: ([-18, 0, 18], [-18, 0, 18, 36], 4),
+    8: ([-18, 0, 18], [-18, 0, 18], 3),
+    9: ([-18, 0], [0, 18], 3),
+}
 
 
 def _study():
@@ -128,8 +142,15 @@ def _study():
         for flank, angles in (("A", a), ("B", b)):
             for k, deg in enumerate(angles, 1):
                 label = "entry" if k == 1 else "exit" if k == len(angles) else f"pair {k}"
-                pairs.append(PairMean(k, label, flank, math.radians(deg),
-                                      {q: deg + value / 10 for q in QUANTITIES}))
+                pairs.append(
+                    PairMean(
+                        k,
+                        label,
+                        flank,
+                        math.radians(deg),
+                        {q: deg + value / 10 for q in QUANTITIES},
+                    )
+                )
         points.append(StudyPoint(value, True, "", n, tuple(pairs)))
     return StudyResult("roller_radius", 0.0, "fixed", tuple(points))
 
@@ -163,9 +184,11 @@ def test_sweep_curves_follow_one_roller_each():
 def test_sweep_marks_where_the_rollers_in_mesh_change():
     fig = plot_study(_study(), "mm")
     for ax in fig.axes:
-        marks = sorted(float(line.get_xdata()[0]) for line in ax.lines
-                       if len(line.get_xdata()) == 2
-                       and line.get_xdata()[0] == line.get_xdata()[1])
+        marks = sorted(
+            float(line.get_xdata()[0])
+            for line in ax.lines
+            if len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1]
+        )
         assert marks == [6.5, 7.5]  # 3 -> 4 between R = 6 and 7, 4 -> 3 between 7 and 8
         texts = [t.get_text() for t in ax.texts]
         assert any("3 \u2192 4" in t for t in texts) and any("4 \u2192 3" in t for t in texts)
@@ -180,11 +203,23 @@ def test_tracks_follow_a_roller_whose_wheel_angle_drifts_and_stop_at_an_infeasib
 
     # Z2 = 18, 20, 22: pitch 20, 18, 16.4 deg; a fourth roller at 2 pitches only at Z2 = 22;
     # Z2 = 24 refused, Z2 = 26 a fresh start
-    points = (point(18, (-1, 0, 1)), point(20, (-1, 0, 1)), point(22, (-1, 0, 1, 2)),
-              StudyPoint(24, False, "refused", 0, ()), point(26, (0,)))
+    points = (
+        point(18, (-1, 0, 1)),
+        point(20, (-1, 0, 1)),
+        point(22, (-1, 0, 1, 2)),
+        StudyPoint(24, False, "refused", 0, ()),
+        point(26, (0,)),
+    )
     tracks = roller_tracks(StudyResult("roller_count", 0.0, "fixed", points))
-    got = sorted((t.values, tuple(round(math.degrees(pm.phi2), 1) for pm in t.pairs))
-                 for t in tracks)
-    assert got == sorted([((18, 20, 22), (-20.0, -18.0, -16.4)), ((18, 20, 22), (0.0,) * 3),
-                          ((18, 20, 22), (20.0, 18.0, 16.4)), ((22,), (32.7,)),
-                          ((26,), (0.0,))])
+    got = sorted(
+        (t.values, tuple(round(math.degrees(pm.phi2), 1) for pm in t.pairs)) for t in tracks
+    )
+    assert got == sorted(
+        [
+            ((18, 20, 22), (-20.0, -18.0, -16.4)),
+            ((18, 20, 22), (0.0,) * 3),
+            ((18, 20, 22), (20.0, 18.0, 16.4)),
+            ((22,), (32.7,)),
+            ((26,), (0.0,)),
+        ]
+    )

@@ -23,8 +23,9 @@ def test_two_processes_by_default_outside_a_worker(monkeypatch):
     assert processes_wanted() == 2
 
 
-@pytest.mark.parametrize("requested, env", [(0, None), (3, None), (True, None), (None, "two"),
-                                            (None, "3")])
+@pytest.mark.parametrize(
+    "requested, env", [(0, None), (3, None), (True, None), (None, "two"), (None, "3")]
+)
 def test_anything_but_one_or_two_is_refused(requested, env, monkeypatch):
     if env is None:
         monkeypatch.delenv(PROCESSES_ENV, raising=False)
@@ -38,8 +39,12 @@ def test_a_task_of_a_dask_worker_runs_in_one_process(monkeypatch):
     from distributed import Client, LocalCluster
 
     monkeypatch.delenv(PROCESSES_ENV, raising=False)
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+    with (
+        LocalCluster(
+            n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+        ) as cluster,
+        Client(cluster) as client,
+    ):
         inside = client.submit(lambda: (in_dask_worker(), processes_wanted())).result()
     assert inside == (True, 1)
     assert processes_wanted() == 2  # this thread is no worker's

@@ -53,21 +53,34 @@ designs = st.builds(
     layout=st.sampled_from(S["layout"]),
 )
 
-PAPER = dict(centre_distance=75.0, worm_starts=1, roller_count=20, roller_radius=7.0,
-             throat_coefficient=0.16, hand="right", layout="single")
+PAPER = dict(
+    centre_distance=75.0,
+    worm_starts=1,
+    roller_count=20,
+    roller_radius=7.0,
+    throat_coefficient=0.16,
+    hand="right",
+    layout="single",
+)
 CROWDED = {**PAPER, "roller_count": 60, "roller_radius": 11.25}
 
 
 @pytest.mark.fuzz
-@settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
-          phases=[Phase.explicit, Phase.generate],  # no shrinking: each case is a process
-          suppress_health_check=list(HealthCheck))
+@settings(
+    max_examples=EXAMPLES,
+    deadline=None,
+    derandomize=True,
+    database=None,
+    phases=[Phase.explicit, Phase.generate],  # no shrinking: each case is a process
+    suppress_health_check=list(HealthCheck),
+)
 @example(values=PAPER)
 @example(values=CROWDED)
 @given(values=designs)
 def test_random_design_builds_a_sound_worm_or_is_refused_with_a_reason(values):
-    r = fuzz.run_in_subprocess(values, seed=1, timeout=TIMEOUT_S, flank_points=FLANK_POINTS,
-                               self_intersection=False)
+    r = fuzz.run_in_subprocess(
+        values, seed=1, timeout=TIMEOUT_S, flank_points=FLANK_POINTS, self_intersection=False
+    )
     assert r["status"] != "hung", f"no answer within {TIMEOUT_S:g} s: {values}"
     assert r["status"] in ("built", "refused"), json.dumps(r)
     # the wheel rule, derived here: neighbours need 2R + 0.2R <= chord pitch 2 a sin(pi/Z2)
@@ -112,16 +125,28 @@ def test_summary_groups_refusals_by_reason_without_numbers():
     s = fuzz.summarize(results)
     assert (s["count"], s["built"], s["refused"], s["failed"], s["hung"]) == (4, 1, 2, 0, 1)
     first = dict(values={}, reason="roller_radius 9 mm collide")
-    assert s["refusal_kinds"] == [dict(kind="design: roller_radius # mm collide", count=2,
-                                       example=first)]
+    assert s["refusal_kinds"] == [
+        dict(kind="design: roller_radius # mm collide", count=2, example=first)
+    ]
     assert [f["status"] for f in s["failures"]] == ["hung"]
 
 
 @pytest.mark.proof
 def test_first_twenty_designs_of_the_long_run_build_sound_worms_or_are_refused(tmp_path):
     summary_file = tmp_path / "fuzz-summary.json"
-    code = fuzz.main(["--count", "20", "--jobs", "2", "--no-self-intersection", "--timeout",
-                      "900", "--json", str(summary_file)])
+    code = fuzz.main(
+        [
+            "--count",
+            "20",
+            "--jobs",
+            "2",
+            "--no-self-intersection",
+            "--timeout",
+            "900",
+            "--json",
+            str(summary_file),
+        ]
+    )
     summary = json.loads(summary_file.read_text())
     assert summary["count"] == 20 and summary["seed"] == fuzz.DEFAULT_SEED
     assert summary["failed"] == summary["hung"] == 0, json.dumps(summary["failures"])[:2000]

@@ -29,41 +29,52 @@ print(json.dumps({"code": code, "heavy": heavy}), file=sys.stderr)
 
 
 def _probe(argv: list[str], timeout: float = 120) -> dict:
-    proc = subprocess.run([sys.executable, "-c", PROBE, json.dumps(argv), json.dumps(HEAVY)],
-                          capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(
+        [sys.executable, "-c", PROBE, json.dumps(argv), json.dumps(HEAVY)],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     return json.loads(proc.stderr.strip().splitlines()[-1])
 
 
 def test_import_rollerworm_loads_no_cad_package():
-    code = ("import sys, rollerworm; rollerworm.resolve; rollerworm.describe\n"
-            f"print(sorted({{m.split('.')[0] for m in sys.modules}} & {set(HEAVY)!r}))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         timeout=120, check=True).stdout
+    code = (
+        "import sys, rollerworm; rollerworm.resolve; rollerworm.describe\n"
+        f"print(sorted({{m.split('.')[0] for m in sys.modules}} & {set(HEAVY)!r}))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
     assert out.strip() == "[]"
 
 
 def test_the_lazy_api_names_still_load_cad_on_use():
     code = "import sys, rollerworm; rollerworm.build; print('OCP' in sys.modules)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         timeout=120, check=True).stdout
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
     assert out.strip() == "True"  # the probe can see a heavy import
 
 
-@pytest.mark.parametrize("argv, code", [
-    (["--help"], 0),
-    (["build", "--help"], 0),
-    (["check", "--help"], 0),
-    (["info", SAMPLE], 0),
-    (["info", SAMPLE, "--json"], 0),
-    (["info", SAMPLE, "--set", "roller_radius=12"], 2),
-    (["build", SAMPLE, "--out", "/nonexistent-root-file/x/y", "--phi1", "nan"], 2),
-    (["build", SAMPLE, "--out", "{tmp}", "--formats", "obj"], 2),
-    (["check", SAMPLE, "--steps", "0"], 2),
-    (["check", SAMPLE, "--worm", "/no/such.step"], 2),
-    (["analyze", SAMPLE, "--out", "{tmp}", "--roller-spin", "skid"], 2),
-    (["sweep", SAMPLE, "--param", "hand", "--values", "1,2", "--out", "{tmp}"], 2),
-    (["frobnicate"], 2),
-])
+@pytest.mark.parametrize(
+    "argv, code",
+    [
+        (["--help"], 0),
+        (["build", "--help"], 0),
+        (["check", "--help"], 0),
+        (["info", SAMPLE], 0),
+        (["info", SAMPLE, "--json"], 0),
+        (["info", SAMPLE, "--set", "roller_radius=12"], 2),
+        (["build", SAMPLE, "--out", "/nonexistent-root-file/x/y", "--phi1", "nan"], 2),
+        (["build", SAMPLE, "--out", "{tmp}", "--formats", "obj"], 2),
+        (["check", SAMPLE, "--steps", "0"], 2),
+        (["check", SAMPLE, "--worm", "/no/such.step"], 2),
+        (["analyze", SAMPLE, "--out", "{tmp}", "--roller-spin", "skid"], 2),
+        (["sweep", SAMPLE, "--param", "hand", "--values", "1,2", "--out", "{tmp}"], 2),
+        (["frobnicate"], 2),
+    ],
+)
 def test_help_info_and_bad_input_exit_without_cad_packages(argv, code, tmp_path):
     result = _probe([a.replace("{tmp}", str(tmp_path / "out")) for a in argv])
     assert result == {"code": code, "heavy": []}

@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 import pytest
+from cad_samples import CAD_SAMPLES, SAMPLES_DIR
 
 from rollerworm.cli import main
 from rollerworm.cli.flags import message
@@ -32,8 +33,6 @@ from rollerworm.geometry.errors import RollerwormError
 from rollerworm.geometry.meshing import rollers_in_mesh, working_zone
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
-
-from cad_samples import CAD_SAMPLES, SAMPLES_DIR
 
 ARCSEC = math.pi / (180 * 3600)
 SAMPLE = SAMPLES_DIR / "paper-a75-z20.toml"
@@ -48,32 +47,47 @@ def _arm_range(design):
     """Smallest and largest moment arm ``a |sin theta|`` over the active working zone, mm."""
     zone = working_zone(design, n_phi2=721, n_u=121)
     uu, pp = np.meshgrid(zone.u, zone.phi2)
-    arms = np.concatenate([design.a * np.abs(np.sin(design.envelope.theta(uu, pp, f)))
-                           [zone.active[f]] for f in "AB"])
+    arms = np.concatenate(
+        [design.a * np.abs(np.sin(design.envelope.theta(uu, pp, f)))[zone.active[f]] for f in "AB"]
+    )
     return arms.min(), arms.max()
 
 
 # -- the errors ------------------------------------------------------------------------------
 
+
 def test_errors_parse_with_units_and_defaults():
-    e = parse_errors(["centre_distance=0.02", "shaft_angle=-2", "roller_index=30",
-                      "centre_distance=0.01"])
+    e = parse_errors(
+        ["centre_distance=0.02", "shaft_angle=-2", "roller_index=30", "centre_distance=0.01"]
+    )
     assert e == AssemblyErrors(centre_distance=0.01, shaft_angle=-2.0, roller_index=30.0)
     assert AssemblyErrors().is_zero and not e.is_zero
     assert {n: AssemblyErrors.unit(n) for n in AssemblyErrors.names()} == {
-        "centre_distance": "mm", "shaft_angle": "arcmin", "worm_axial": "mm",
-        "wheel_axial": "mm", "roller_radius": "mm", "roller_index": "arcsec"}
+        "centre_distance": "mm",
+        "shaft_angle": "arcmin",
+        "worm_axial": "mm",
+        "wheel_axial": "mm",
+        "roller_radius": "mm",
+        "roller_index": "arcsec",
+    }
     assert errors_from_mapping({"wheel_axial": 0.1}).wheel_axial == 0.1
 
 
-@pytest.mark.parametrize("text, name, words", [
-    ("centre_distance=2", 'errors["centre_distance"]', ["2", "[-1, 1]", "mm"]),
-    ("shaft_angle=nan", 'errors["shaft_angle"]', ["nan", "finite"]),
-    ("roller_index=1e9", 'errors["roller_index"]', ["roller_index=1e9 (arcsec)", "[-600, 600]"]),
-    ("roller_radius=abc", 'errors["roller_radius"]', ["abc", "not a number"]),
-    ("roller_size=1", "errors", ["unknown", "centre_distance"]),
-    ("centre_distance", "--error", ["NAME=VALUE"]),
-])
+@pytest.mark.parametrize(
+    "text, name, words",
+    [
+        ("centre_distance=2", 'errors["centre_distance"]', ["2", "[-1, 1]", "mm"]),
+        ("shaft_angle=nan", 'errors["shaft_angle"]', ["nan", "finite"]),
+        (
+            "roller_index=1e9",
+            'errors["roller_index"]',
+            ["roller_index=1e9 (arcsec)", "[-600, 600]"],
+        ),
+        ("roller_radius=abc", 'errors["roller_radius"]', ["abc", "not a number"]),
+        ("roller_size=1", "errors", ["unknown", "centre_distance"]),
+        ("centre_distance", "--error", ["NAME=VALUE"]),
+    ],
+)
 def test_bad_error_names_the_error_its_value_and_range(text, name, words):
     # the library names the Python argument; the command line shows it as --error NAME=VALUE
     with pytest.raises(RollerwormError) as info:
@@ -83,15 +97,18 @@ def test_bad_error_names_the_error_its_value_and_range(text, name, words):
     assert all(w in shown for w in words), shown
 
 
-@pytest.mark.parametrize("argv, words", [
-    (["--error", "centre_distance=5"], ["centre_distance", "[-1, 1]"]),
-    (["--error", "shaft_angle=inf"], ["shaft_angle", "finite"]),
-    (["--error", "nonsense=1"], ["nonsense"]),
-    (["--steps", "0"], ["--steps"]),
-    (["--split-shift", "0.01"], ["--split-shift", "split"]),
-    (["--split-shift", "nan"], ["--split-shift"]),
-    (["--error", "wheel_axial=-0.5"], ["wheel_axial", "groove floor"]),
-])
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["--error", "centre_distance=5"], ["centre_distance", "[-1, 1]"]),
+        (["--error", "shaft_angle=inf"], ["shaft_angle", "finite"]),
+        (["--error", "nonsense=1"], ["nonsense"]),
+        (["--steps", "0"], ["--steps"]),
+        (["--split-shift", "0.01"], ["--split-shift", "split"]),
+        (["--split-shift", "nan"], ["--split-shift"]),
+        (["--error", "wheel_axial=-0.5"], ["wheel_axial", "groove floor"]),
+    ],
+)
 def test_cli_bad_input_exits_2_with_one_line_and_no_files(tmp_path, capsys, argv, words):
     out = tmp_path / "out"
     assert main(["tca", str(SAMPLE), "--out", str(out), *argv]) == 2
@@ -107,6 +124,7 @@ def test_check_refuses_a_bad_error_too(capsys):
 
 
 # -- zero errors -----------------------------------------------------------------------------
+
 
 def _assert_nominal_is_exact(name: str, steps: int):
     result = tca(_design(name), steps=steps, find_shift=False)
@@ -136,10 +154,17 @@ def test_split_at_zero_errors_needs_no_shift():
 
 # -- second method: first order for small errors ---------------------------------------------
 
-SMALL = [dict(centre_distance=0.001), dict(centre_distance=-0.001), dict(shaft_angle=0.1),
-         dict(shaft_angle=-0.1), dict(worm_axial=0.001), dict(roller_radius=0.001),
-         dict(roller_radius=-0.001), dict(roller_index=1.0),
-         dict(centre_distance=0.001, shaft_angle=-0.1, worm_axial=-0.001, roller_radius=0.001)]
+SMALL = [
+    dict(centre_distance=0.001),
+    dict(centre_distance=-0.001),
+    dict(shaft_angle=0.1),
+    dict(shaft_angle=-0.1),
+    dict(worm_axial=0.001),
+    dict(roller_radius=0.001),
+    dict(roller_radius=-0.001),
+    dict(roller_index=1.0),
+    dict(centre_distance=0.001, shaft_angle=-0.1, worm_axial=-0.001, roller_radius=0.001),
+]
 
 
 def _entering(design, result, flank):
@@ -195,16 +220,23 @@ def test_sensitivity_is_the_derivative_of_the_exact_analysis():
         for sign, key in ((1, "+"), (-1, "-")):
             r = tca(design, {name: sign * h}, steps=36, find_shift=False)
             per_um = 1e-3 / h
-            assert r.backlash_max_arcsec * per_um == pytest.approx(sens.backlash_max[name][key],
-                                                                   rel=2e-3, abs=2e-4)
-            assert r.backlash_min_arcsec * per_um == pytest.approx(sens.backlash_min[name][key],
-                                                                   rel=2e-3, abs=2e-4)
+            assert r.backlash_max_arcsec * per_um == pytest.approx(
+                sens.backlash_max[name][key], rel=2e-3, abs=2e-4
+            )
+            assert r.backlash_min_arcsec * per_um == pytest.approx(
+                sens.backlash_min[name][key], rel=2e-3, abs=2e-4
+            )
     r = tca(design, {"shaft_angle": 0.1}, steps=36, find_shift=False)
     for f in "AB":
         assert r.te_peak_to_peak_arcsec[f] * 10 == pytest.approx(
-            sens.te_peak_to_peak["shaft_angle"][f], rel=2e-3, abs=2e-4)
-    every = [abs(v) for t in (sens.backlash_max, sens.backlash_min) for d in t.values()
-             for v in d.values()]
+            sens.te_peak_to_peak["shaft_angle"][f], rel=2e-3, abs=2e-4
+        )
+    every = [
+        abs(v)
+        for t in (sens.backlash_max, sens.backlash_min)
+        for d in t.values()
+        for v in d.values()
+    ]
     assert sens.max_backlash_sensitivity == max(every) > 0
     # a radius error changes both flanks' gaps by e: the backlash by 2 e over the arms
     arm_min, arm_max = _arm_range(design)
@@ -213,6 +245,7 @@ def test_sensitivity_is_the_derivative_of_the_exact_analysis():
 
 
 # -- brute force for large errors ------------------------------------------------------------
+
 
 def _brute_te(design, errors: dict, phi1: float, split_shift: float = 0.0) -> dict:
     """First-contact wheel turns (arcsec) at ``phi1`` by dense sampling of worm flank points.
@@ -236,7 +269,17 @@ def _brute_te(design, errors: dict, phi1: float, split_shift: float = 0.0) -> di
                 off = offsets.get(flank, 0.0)
                 shift = e.worm_axial + (split_shift if si == 1 else 0.0)
 
-                def turn(u, q):
+                def turn(
+                    u,
+                    q,
+                    flank=flank,
+                    off=off,
+                    shift=shift,
+                    z_lo=z_lo,
+                    z_hi=z_hi,
+                    sign=sign,
+                    psi=psi,
+                ):  # this iteration's values
                     pts = env.flank_points(u, q, flank) + off * env.flank_normals(u, q, flank)
                     c, s = math.cos(phi1), math.sin(phi1)
                     xn = c * pts[..., 0] + s * pts[..., 1] - e.centre_distance
@@ -245,10 +288,15 @@ def _brute_te(design, errors: dict, phi1: float, split_shift: float = 0.0) -> di
                     h = math.cos(gam) * yn - math.sin(gam) * zn
                     xm, ym = a - xn, math.sin(gam) * yn + math.cos(gam) * zn
                     rho = np.hypot(xm, ym)
-                    cos_c = (rho ** 2 + a * a - radius ** 2) / (2 * a * rho)
-                    ok = ((h >= design.u_min) & (h <= design.u_max) & (np.abs(cos_c) <= 1)
-                          & (np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius)
-                          & (pts[..., 2] >= z_lo) & (pts[..., 2] <= z_hi))
+                    cos_c = (rho**2 + a * a - radius**2) / (2 * a * rho)
+                    ok = (
+                        (h >= design.u_min)
+                        & (h <= design.u_max)
+                        & (np.abs(cos_c) <= 1)
+                        & (np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius)
+                        & (pts[..., 2] >= z_lo)
+                        & (pts[..., 2] <= z_hi)
+                    )
                     val = sign * (np.arctan2(ym, xm) - psi) - np.arccos(np.clip(cos_c, -1, 1))
                     return np.where(ok, val, np.inf)
 
@@ -270,10 +318,20 @@ def _brute_te(design, errors: dict, phi1: float, split_shift: float = 0.0) -> di
     return out
 
 
-LARGE = [("paper-a75-z20", dict(centre_distance=0.05)),
-         ("paper-a75-z20", dict(shaft_angle=5.0, roller_radius=0.02)),
-         ("split", dict(centre_distance=-0.02, worm_axial=0.03, shaft_angle=-5.0,
-                        wheel_axial=0.05, roller_index=20.0))]
+LARGE = [
+    ("paper-a75-z20", dict(centre_distance=0.05)),
+    ("paper-a75-z20", dict(shaft_angle=5.0, roller_radius=0.02)),
+    (
+        "split",
+        dict(
+            centre_distance=-0.02,
+            worm_axial=0.03,
+            shaft_angle=-5.0,
+            wheel_axial=0.05,
+            roller_index=20.0,
+        ),
+    ),
+]
 
 
 @pytest.mark.parametrize("name, errors", LARGE)
@@ -287,11 +345,15 @@ def test_brute_force_over_dense_flank_points_agrees_for_large_errors(name, error
 
 
 @pytest.mark.proof
-@pytest.mark.parametrize("name, errors, shift", [
-    ("paper-a75-z20", dict(centre_distance=-0.05, worm_axial=-0.05, roller_radius=-0.03), 0.0),
-    ("paper-a75-z20", dict(shaft_angle=-5.0, wheel_axial=-0.2, roller_index=-30.0), 0.0),
-    ("split", dict(centre_distance=0.05, shaft_angle=5.0), -0.01),
-    ("a110-z30-r9", dict(centre_distance=0.04, shaft_angle=3.0, worm_axial=0.02), 0.0)])
+@pytest.mark.parametrize(
+    "name, errors, shift",
+    [
+        ("paper-a75-z20", dict(centre_distance=-0.05, worm_axial=-0.05, roller_radius=-0.03), 0.0),
+        ("paper-a75-z20", dict(shaft_angle=-5.0, wheel_axial=-0.2, roller_index=-30.0), 0.0),
+        ("split", dict(centre_distance=0.05, shaft_angle=5.0), -0.01),
+        ("a110-z30-r9", dict(centre_distance=0.04, shaft_angle=3.0, worm_axial=0.02), 0.0),
+    ],
+)
 def test_brute_force_agrees_at_every_tenth_step(name, errors, shift):
     design = _design(name)
     result = tca(design, errors, steps=30, split_shift=shift, find_shift=False)
@@ -302,6 +364,7 @@ def test_brute_force_agrees_at_every_tenth_step(name, errors, shift):
 
 
 # -- physical sense --------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name", ["paper-a75-z20", "split"])
 def test_wheel_axial_shift_changes_nothing_while_the_rollers_keep_their_lines(name):
@@ -335,8 +398,11 @@ def test_a_rigid_misplacement_never_opens_play_on_the_single_layout():
     rng = np.random.default_rng(13)
     opened = 0.0
     for _ in range(2):
-        e = dict(centre_distance=rng.uniform(-0.02, 0.02), shaft_angle=rng.uniform(-2, 2),
-                 worm_axial=rng.uniform(-0.02, 0.02))
+        e = dict(
+            centre_distance=rng.uniform(-0.02, 0.02),
+            shaft_angle=rng.uniform(-2, 2),
+            worm_axial=rng.uniform(-0.02, 0.02),
+        )
         r = tca(single, e, steps=16, find_shift=False)
         assert r.backlash_max_arcsec <= 0.01 and r.jammed, e
         opened = max(opened, tca(split, e, steps=16, find_shift=False).backlash_max_arcsec)
@@ -380,10 +446,12 @@ def test_contact_gaps_are_the_radius_error_over_the_arm_ratio():
     e, phi1 = 0.004, 0.3
     lines = contact_gaps(design, {"roller_radius": -e}, phi1, "A")
     assert len(lines) >= 3
-    arms = [design.a * np.abs(np.sin(env.theta(u, float(env.wheel_angle(phi1, r - 1, design.z2)),
-                                               "A"))) for r, u, _ in lines]
+    arms = [
+        design.a * np.abs(np.sin(env.theta(u, float(env.wheel_angle(phi1, r - 1, design.z2)), "A")))
+        for r, u, _ in lines
+    ]
     first = max(a.max() for a in arms)
-    for (roller, u, gap), arm in zip(lines, arms):
+    for (roller, _u, gap), arm in zip(lines, arms):
         assert np.all(gap >= 0)
         assert np.allclose(gap, e * (1 - arm / first), atol=2e-3 * e), roller
     # the first contact is the point of the largest arm, on one roller
@@ -392,10 +460,23 @@ def test_contact_gaps_are_the_radius_error_over_the_arm_ratio():
 
 # -- command line and files ------------------------------------------------------------------
 
+
 def test_cli_writes_csv_png_json_and_prints_the_summary(tmp_path, capsys):
     out = tmp_path / "tca"
-    argv = ["tca", str(SAMPLE), "--error", "centre_distance=0.02", "--error", "shaft_angle=2",
-            "--steps", "12", "--out", str(out), "--json", "--sensitivity"]
+    argv = [
+        "tca",
+        str(SAMPLE),
+        "--error",
+        "centre_distance=0.02",
+        "--error",
+        "shaft_angle=2",
+        "--steps",
+        "12",
+        "--out",
+        str(out),
+        "--json",
+        "--sensitivity",
+    ]
     assert main(argv) == 0
     doc = json.loads(capsys.readouterr().out)
     r = tca(_design("paper-a75-z20"), {"centre_distance": 0.02, "shaft_angle": 2}, steps=12)
@@ -404,13 +485,29 @@ def test_cli_writes_csv_png_json_and_prints_the_summary(tmp_path, capsys):
     assert doc["jammed"] is True and doc["errors"]["shaft_angle"] == 2.0
     assert doc["split_shift_mm"] == 0.0 and "zero_backlash_shift_mm" not in doc
     assert doc["sensitivity"]["max_backlash_sensitivity"] > 0
-    assert sorted(p.name for p in out.iterdir()) == ["sensitivity.csv", "tca.csv", "tca.json",
-                                                     "tca.png"]
+    assert sorted(p.name for p in out.iterdir()) == [
+        "sensitivity.csv",
+        "tca.csv",
+        "tca.json",
+        "tca.png",
+    ]
     lines = (out / "tca.csv").read_text().splitlines()
     head = lines[0].split(",")
-    for col in ("step", "phi1_deg", "te_A_arcsec", "te_B_arcsec", "backlash_arcsec", "roller_A",
-                "roller_B", "u_A_mm", "u_B_mm", "theta_A_deg", "theta_B_deg", "edge_A",
-                "edge_B"):
+    for col in (
+        "step",
+        "phi1_deg",
+        "te_A_arcsec",
+        "te_B_arcsec",
+        "backlash_arcsec",
+        "roller_A",
+        "roller_B",
+        "u_A_mm",
+        "u_B_mm",
+        "theta_A_deg",
+        "theta_B_deg",
+        "edge_A",
+        "edge_B",
+    ):
         assert col in head
     assert len(lines) == 13
     row = dict(zip(head, lines[5].split(",")))
@@ -420,8 +517,9 @@ def test_cli_writes_csv_png_json_and_prints_the_summary(tmp_path, capsys):
 
 
 def test_cli_split_prints_the_zero_backlash_shift(capsys):
-    assert main(["tca", str(SPLIT), "--error", "centre_distance=0.02", "--steps", "12",
-                 "--json"]) == 0
+    assert (
+        main(["tca", str(SPLIT), "--error", "centre_distance=0.02", "--steps", "12", "--json"]) == 0
+    )
     doc = json.loads(capsys.readouterr().out)
     r = tca(_design("split"), {"centre_distance": 0.02}, steps=12)
     assert doc["zero_backlash_shift_mm"] == pytest.approx(r.zero_backlash_shift_mm)
@@ -432,30 +530,36 @@ def test_api_face_takes_a_dict_or_errors_and_needs_no_cad():
     import subprocess
     import sys
 
-    code = ("import sys, rollerworm\n"
-            "d = rollerworm.resolve(rollerworm.load_params(sys.argv[1]))\n"
-            "a = rollerworm.tca(d, errors={'roller_radius': -0.005}, steps=12)\n"
-            "b = rollerworm.tca(d, errors=rollerworm.AssemblyErrors(roller_radius=-0.005), "
-            "steps=12)\n"
-            "assert a.backlash_min_arcsec == b.backlash_min_arcsec > 0\n"
-            "heavy = [m for m in sys.modules if m.split('.')[0] in "
-            "('OCP', 'cadquery', 'manifold3d', 'trimesh', 'matplotlib')]\n"
-            "assert not heavy, heavy\n")
+    code = (
+        "import sys, rollerworm\n"
+        "d = rollerworm.resolve(rollerworm.load_params(sys.argv[1]))\n"
+        "a = rollerworm.tca(d, errors={'roller_radius': -0.005}, steps=12)\n"
+        "b = rollerworm.tca(d, errors=rollerworm.AssemblyErrors(roller_radius=-0.005), "
+        "steps=12)\n"
+        "assert a.backlash_min_arcsec == b.backlash_min_arcsec > 0\n"
+        "heavy = [m for m in sys.modules if m.split('.')[0] in "
+        "('OCP', 'cadquery', 'manifold3d', 'trimesh', 'matplotlib')]\n"
+        "assert not heavy, heavy\n"
+    )
     subprocess.run([sys.executable, "-c", code, str(SAMPLE)], check=True)
     # the command without --out (and a refused one) loads no plotting or CAD package either
-    probe = ("import sys\nfrom rollerworm.cli import main\n"
-             "assert main(['tca', sys.argv[1], '--steps', '6', '--json']) == 0\n"
-             "assert main(['tca', sys.argv[1], '--error', 'x=1']) == 2\n"
-             "heavy = [m for m in sys.modules if m.split('.')[0] in "
-             "('OCP', 'cadquery', 'manifold3d', 'trimesh', 'matplotlib')]\n"
-             "assert not heavy, heavy\n")
+    probe = (
+        "import sys\nfrom rollerworm.cli import main\n"
+        "assert main(['tca', sys.argv[1], '--steps', '6', '--json']) == 0\n"
+        "assert main(['tca', sys.argv[1], '--error', 'x=1']) == 2\n"
+        "heavy = [m for m in sys.modules if m.split('.')[0] in "
+        "('OCP', 'cadquery', 'manifold3d', 'trimesh', 'matplotlib')]\n"
+        "assert not heavy, heavy\n"
+    )
     subprocess.run([sys.executable, "-c", probe, str(SAMPLE)], check=True, capture_output=True)
 
 
 # -- check --error against tca ---------------------------------------------------------------
 
+
 def _check_against_tca(worm_for, config, errors: dict, steps: int):
-    from rollerworm.checker.cycle import _arm_range as check_arms, check
+    from rollerworm.checker.cycle import _arm_range as check_arms
+    from rollerworm.checker.cycle import check
 
     design = resolve(load_params(config))
     result = check(design, worm=worm_for(config), steps=steps, errors=errors)
@@ -474,6 +578,7 @@ def _check_against_tca(worm_for, config, errors: dict, steps: int):
 def worm_for(tmp_path_factory):
     """STEP file of a sample's CAD worm (built once per module)."""
     from cad_samples import worm_of
+
     from rollerworm.export.step import write_step_shape
 
     folder = tmp_path_factory.mktemp("tca-worms")
@@ -507,8 +612,7 @@ def test_check_places_its_parts_where_tca_puts_the_rollers(hand):
     from rollerworm.geometry.wheel import WheelLayout
 
     design = resolve(load_params(SAMPLE, [f"hand={hand}"]))
-    errors = AssemblyErrors(centre_distance=0.3, shaft_angle=40.0, worm_axial=-0.4,
-                            wheel_axial=0.2)
+    errors = AssemblyErrors(centre_distance=0.3, shaft_angle=40.0, worm_axial=-0.4, wheel_axial=0.2)
     placement, env, phi1 = Placement.of(design, errors), design.envelope, 0.7
     phi2 = float(env.wheel_angle(phi1, 3, design.z2))
     th, u = np.linspace(0, 2 * np.pi, 7), np.linspace(design.u_min, design.u_max, 7)

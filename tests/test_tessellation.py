@@ -49,8 +49,8 @@ def test_fast_triangulation_is_the_exact_one_in_float32():
     # the whole (n, n, 3) difference would take 130 MB)
     nearest, gap = np.empty(len(ve), np.intp), np.empty(len(ve))
     for k in range(0, len(ve), 256):
-        d = np.linalg.norm(ve[k:k + 256, None, :] - v[None, :, :], axis=2)
-        nearest[k:k + 256], gap[k:k + 256] = d.argmin(1), d.min(1)
+        d = np.linalg.norm(ve[k : k + 256, None, :] - v[None, :, :], axis=2)
+        nearest[k : k + 256], gap[k : k + 256] = d.argmin(1), d.min(1)
     assert len(v) == len(ve) and len(np.unique(nearest)) == len(v)
     assert gap.max() <= 2 * np.spacing(np.float32(30.0)) < 1e-5
     # the same triangles with the same winding

@@ -3,8 +3,14 @@
 import numpy as np
 import pytest
 
-from rollerworm.geometry.triangles import (drop_cancelling_pairs, float32_triangles,
-                                           float32_welded, open_edge_count, unique_rows, welded)
+from rollerworm.geometry.triangles import (
+    drop_cancelling_pairs,
+    float32_triangles,
+    float32_welded,
+    open_edge_count,
+    unique_rows,
+    welded,
+)
 
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32, np.int64])
@@ -14,8 +20,9 @@ def test_unique_rows_equals_numpys_unique_along_axis_0(dtype):
         rows[7] = [-0.0, 1, 2]  # -0.0 and 0.0 are one value, as in numpy
         rows[8] = [0.0, 1, 2]
     unique, inverse, first = unique_rows(rows)
-    expect, expect_first, expect_inverse = np.unique(rows, axis=0, return_index=True,
-                                                      return_inverse=True)
+    expect, expect_first, expect_inverse = np.unique(
+        rows, axis=0, return_index=True, return_inverse=True
+    )
     assert np.array_equal(unique, expect)
     assert np.array_equal(inverse, expect_inverse.reshape(-1))
     assert np.array_equal(first, expect_first)
@@ -56,4 +63,4 @@ def test_cancelling_pairs_go_and_nothing_else():
     v, t = _cube()
     pocket = np.array([[0, 5, 6], [0, 6, 5]])  # the same ear twice, opposite windings
     kept = drop_cancelling_pairs(np.concatenate([t, pocket]))
-    assert np.array_equal(kept, np.concatenate([t, pocket])[:len(t)])
+    assert np.array_equal(kept, np.concatenate([t, pocket])[: len(t)])

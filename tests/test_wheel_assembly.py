@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 import pytest
+from cad_samples import built, sample  # noqa: F401  (fixture)
 
 from rollerworm.cad import surfaces as sf
-from cad_samples import built, sample  # noqa: F401  (fixture)
 
 
 def _names(assy):
@@ -24,9 +24,11 @@ def test_roller_and_pin_volumes_are_analytic(sample):
     parts = model.wheel_parts
     r_pin = d.pin_diameter / 2
     assert sf.volume(parts.rollers[-1]) == pytest.approx(
-        math.pi * (d.R ** 2 - r_pin ** 2) * (d.u_max - d.u_min), rel=1e-9)
+        math.pi * (d.R**2 - r_pin**2) * (d.u_max - d.u_min), rel=1e-9
+    )
     assert sf.volume(parts.pins[0]) == pytest.approx(
-        math.pi * r_pin ** 2 * (d.u_max + d.wheel_thickness - d.u_min), rel=1e-9)
+        math.pi * r_pin**2 * (d.u_max + d.wheel_thickness - d.u_min), rel=1e-9
+    )
 
 
 def test_wheel_step_has_named_disk_rollers_and_pins(sample, tmp_path):
@@ -38,10 +40,15 @@ def test_wheel_step_has_named_disk_rollers_and_pins(sample, tmp_path):
     write_assembly(tmp_path / "wheel.step", model.wheel)
     names = _names(cq.Assembly.importStep(str(tmp_path / "wheel.step")))
     width = max(2, len(str(d.z2)))
-    expected = (["disk"] + [f"roller_{j:0{width}d}" for j in range(1, d.z2 + 1)]
-                + [f"pin_{j:0{width}d}" for j in range(1, d.z2 + 1)])
+    expected = (
+        ["disk"]
+        + [f"roller_{j:0{width}d}" for j in range(1, d.z2 + 1)]
+        + [f"pin_{j:0{width}d}" for j in range(1, d.z2 + 1)]
+    )
     assert sorted(names) == sorted(expected)
-    assert len(cq.importers.importStep(str(tmp_path / "wheel.step")).solids().vals()) == 2 * d.z2 + 1
+    assert (
+        len(cq.importers.importStep(str(tmp_path / "wheel.step")).solids().vals()) == 2 * d.z2 + 1
+    )
 
 
 @pytest.mark.proof  # names in assembly.step are in the default set: tests/test_files.py
@@ -87,8 +94,13 @@ def test_assembly_places_rollers_where_the_envelope_puts_them(name, phi1_deg):
         # independent: roller centre in S0 -> S1 by eq. (22), then S1 -> Sn (rotate by -phi1)
         phi2 = env.wheel_angle(phi1, j, d.z2)
         r1 = env.to_worm(np.array([0.0, 0.0, (d.u_min + d.u_max) / 2]), phi1, phi2)
-        rn = np.array([r1[0] * math.cos(phi1) + r1[1] * math.sin(phi1),
-                       -r1[0] * math.sin(phi1) + r1[1] * math.cos(phi1), r1[2]])
+        rn = np.array(
+            [
+                r1[0] * math.cos(phi1) + r1[1] * math.sin(phi1),
+                -r1[0] * math.sin(phi1) + r1[1] * math.cos(phi1),
+                r1[2],
+            ]
+        )
         assert np.allclose(c, rn, atol=1e-9)
 
 
@@ -96,8 +108,9 @@ def test_build123d_conversion_keeps_parts_and_volumes():
     d, model = built("paper-a75-z20")
     parts = model.to_build123d()
     # same geometry: equal by our integration; build123d's own (OCCT default order) is close
-    assert sf.volume(parts["worm"].wrapped) == pytest.approx(sf.volume(model.worm_solid.shape),
-                                                             rel=1e-12)
+    assert sf.volume(parts["worm"].wrapped) == pytest.approx(
+        sf.volume(model.worm_solid.shape), rel=1e-12
+    )
     assert parts["worm"].volume == pytest.approx(sf.volume(model.worm_solid.shape), rel=1e-5)
     labels = sorted(c.label for c in parts["wheel"].children)
     assert labels[0] == "disk" and len(labels) == 2 * d.z2 + 1

@@ -6,12 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from cad_samples import audited, built, sample, worm_of  # noqa: F401  (fixture)
 
 from rollerworm.cad import audit
+from rollerworm.cad import surfaces as sf
 from rollerworm.cad.tessellation import tessellate
 from rollerworm.geometry.flank_samples import random_flank_points
-from rollerworm.cad import surfaces as sf
-from cad_samples import audited, built, sample, worm_of  # noqa: F401  (fixture)
 
 
 def test_worm_is_exactly_one_valid_solid(sample):
@@ -38,8 +38,7 @@ def test_worm_has_tight_tolerances(sample):
 def test_step_round_trip_keeps_the_volume(sample):
     result = audited(sample[0])
     assert result.step_solids == 1
-    assert result.step_volume_mm3 == pytest.approx(sf.volume(sample[2].worm_solid.shape),
-                                                   rel=1e-6)
+    assert result.step_volume_mm3 == pytest.approx(sf.volume(sample[2].worm_solid.shape), rel=1e-6)
     assert abs(result.step_volume_mm3 - result.volume_mm3) <= result.step_volume_bound_mm3
 
 
@@ -58,8 +57,9 @@ def test_stl_is_watertight_manifold_and_matches_brep_volume(sample, tmp_path):
     write_stl(tmp_path / "worm.stl", *result.triangulation)
     mesh = trimesh.load(tmp_path / "worm.stl")
     assert mesh.is_watertight
-    man = manifold3d.Manifold(manifold3d.Mesh(mesh.vertices.astype(np.float32),
-                                              mesh.faces.astype(np.uint32)))
+    man = manifold3d.Manifold(
+        manifold3d.Mesh(mesh.vertices.astype(np.float32), mesh.faces.astype(np.uint32))
+    )
     assert man.status() == manifold3d.Error.NoError
     assert mesh.volume == pytest.approx(volume, rel=1e-3)
     assert man.volume() == pytest.approx(volume, rel=1e-3)
@@ -87,8 +87,9 @@ def test_the_audit_fails_a_worm_that_is_not_the_envelope():
     result = audit_worm(design, narrow, flank_points=50)
     assert not result.passed
     assert result.max_flank_deviation_mm == pytest.approx(0.03, rel=0.02)
-    assert result.failures == (f"flank deviation {result.max_flank_deviation_mm * 1000:.3f} um "
-                               "> 1 um",)
+    assert result.failures == (
+        f"flank deviation {result.max_flank_deviation_mm * 1000:.3f} um > 1 um",
+    )
 
 
 def test_groove_reaches_below_the_roller_end_and_above_the_tip(sample):
@@ -137,8 +138,9 @@ def test_two_start_worm_is_symmetric_under_half_turn():
 
     def turned(angle):
         c, s = math.cos(angle), math.sin(angle)
-        return np.stack([c * pts[:, 0] - s * pts[:, 1], s * pts[:, 0] + c * pts[:, 1],
-                         pts[:, 2]], -1)
+        return np.stack(
+            [c * pts[:, 0] - s * pts[:, 1], s * pts[:, 0] + c * pts[:, 1], pts[:, 2]], -1
+        )
 
     half_turn = audit.distances_to_faces(shape, turned(math.pi))
     assert np.median(half_turn) < 1e-6
@@ -159,8 +161,11 @@ def test_split_sections_relieve_the_passive_flank():
         phi1 = np.linspace(-1, 1, 400) * math.pi * 2.5
         uu, pp = np.meshgrid(u, phi1)
         p = env.flank_points(uu, pp, flank)
-        keep = ((np.hypot(p[..., 0], p[..., 1]) < design.tip_radius - 0.5)
-                & (p[..., 2] > z_range[0] + 1) & (p[..., 2] < z_range[1] - 1))
+        keep = (
+            (np.hypot(p[..., 0], p[..., 1]) < design.tip_radius - 0.5)
+            & (p[..., 2] > z_range[0] + 1)
+            & (p[..., 2] < z_range[1] - 1)
+        )
         moved = (p + relief * env.flank_normals(uu, pp, flank))[keep][::7][:200]
         assert len(moved) > 50
         assert audit.distances_to_faces(shape, moved).max() <= 1e-3
@@ -178,8 +183,9 @@ def _roller_overlaps(design, worm_shape, shrink=0.01, positions=12):
     env = design.envelope
     v, t = tessellate(worm_shape, 0.002, 0.1)
     worm = mf.Manifold(mf.Mesh(v.astype(np.float32), t.astype(np.uint32)))
-    cyl = trimesh.creation.cylinder(radius=design.R - shrink, height=design.u_max - design.u_min,
-                                    sections=256)
+    cyl = trimesh.creation.cylinder(
+        radius=design.R - shrink, height=design.u_max - design.u_min, sections=256
+    )
     cyl.apply_translation([0, 0, (design.u_max + design.u_min) / 2])
     faces = cyl.faces if design.hand > 0 else cyl.faces[:, ::-1]
     out = []
@@ -208,7 +214,8 @@ def test_groove_bottom_radius_is_the_virtual_roller_end(sample):
 
     _, design, model = sample
     assert model.worm_solid.bottom_min_radius == pytest.approx(
-        design.u_min - END_MARGIN * design.R, abs=1e-6)
+        design.u_min - END_MARGIN * design.R, abs=1e-6
+    )
 
 
 @pytest.mark.proof  # 11 s: with the proofs, to keep the default set under 5 min
@@ -219,12 +226,22 @@ def test_volume_is_integrated_accurately_enough_to_survive_the_step_round_trip(t
 
     from rollerworm.cad.worm import build_worm
     from rollerworm.export.step import write_step_shape
-    from rollerworm.geometry.rules import resolve
     from rollerworm.geometry.params import params_from_mapping
+    from rollerworm.geometry.rules import resolve
 
-    design = resolve(params_from_mapping(dict(
-        centre_distance=102.465, worm_starts=1, roller_count=48, roller_radius=5.76,
-        throat_coefficient=0.2504, hand="right", layout="split")))
+    design = resolve(
+        params_from_mapping(
+            dict(
+                centre_distance=102.465,
+                worm_starts=1,
+                roller_count=48,
+                roller_radius=5.76,
+                throat_coefficient=0.2504,
+                hand="right",
+                layout="split",
+            )
+        )
+    )
     shape = build_worm(design).shape
     write_step_shape(tmp_path / "worm.step", shape, "worm")
     back = cq.importers.importStep(str(tmp_path / "worm.step")).solids().vals()
