@@ -48,7 +48,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="DIR",
         help="write tca.csv, tca.png and tca.json into DIR (created)",
     )
-    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    parser.add_argument(
+        "--json",
+        action="store_true",
+        help="print tca.json's document (summary and every step) as JSON",
+    )
 
 
 def _check_options(args: argparse.Namespace):

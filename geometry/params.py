@@ -58,263 +58,109 @@ class DriveParams:
     :func:`rollerworm.geometry.design.resolve`.
     """
 
-    centre_distance: float = _p(
-        None, float, 5.0, 5000.0, unit="mm", doc="centre distance a between worm and wheel axes"
-    )
+    # the key table keeps one key to a line or two, so that it reads as a table
+    # fmt: off
+    centre_distance: float = _p(None, float, 5.0, 5000.0, unit="mm",
+                                doc="centre distance a between worm and wheel axes")
     worm_starts: int = _p(1, int, 1, 12, doc="number of worm threads Z1")
     roller_count: int = _p(None, int, 3, 500, doc="number of rollers on the wheel Z2")
-    roller_radius: float = _p(
-        None, float, 0.0, 1000.0, lo_open=True, unit="mm", doc="roller radius R"
-    )
-    throat_coefficient: float = _p(
-        0.16, float, 0.0, 1.0, lo_open=True, doc="k1: worm reference radius r1 = k1 * a"
-    )
-    worm_reference_radius: float | None = _p(
-        None, float, 0.0, 2500.0, lo_open=True, unit="mm", doc="r1, overrides k1 * a"
-    )
-    worm_tip_radius: float | None = _p(
-        None,
-        float,
-        0.0,
-        2500.0,
-        lo_open=True,
-        unit="mm",
-        doc="worm tip (outside) radius, rule r1 + R/2",
-    )
-    worm_root_radius: float | None = _p(
-        None, float, 0.0, 2500.0, lo_open=True, unit="mm", doc="worm root radius, rule r1 - R/2"
-    )
-    root_clearance: float | None = _p(
-        None,
-        float,
-        0.0,
-        100.0,
-        lo_open=True,
-        unit="mm",
-        doc="roller free end to worm root, rule 0.15 R",
-    )
-    tip_clearance: float | None = _p(
-        None, float, 0.0, 100.0, lo_open=True, unit="mm", doc="wheel face to worm tip, rule 0.15 R"
-    )
-    roller_u_min: float | None = _p(
-        None,
-        float,
-        0.0,
-        2500.0,
-        lo_open=True,
-        unit="mm",
-        doc="roller free end along u, rule root radius + root_clearance",
-    )
-    roller_u_max: float | None = _p(
-        None,
-        float,
-        0.0,
-        2500.0,
-        lo_open=True,
-        unit="mm",
-        doc="wheel face along u, rule tip radius + tip_clearance",
-    )
-    worm_length: float | None = _p(
-        None,
-        float,
-        0.0,
-        10000.0,
-        lo_open=True,
-        unit="mm",
-        doc="worm length, centred on z1 = 0; rule: longest valid worm",
-    )
+    roller_radius: float = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                              doc="roller radius R")
+    throat_coefficient: float = _p(0.16, float, 0.0, 1.0, lo_open=True,
+                                   doc="k1: worm reference radius r1 = k1 * a")
+    worm_reference_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                             doc="r1, overrides k1 * a")
+    worm_tip_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                       doc="worm tip (outside) radius, rule r1 + R/2")
+    worm_root_radius: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                        doc="worm root radius, rule r1 - R/2")
+    root_clearance: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
+                                      doc="roller free end to worm root, rule 0.15 R")
+    tip_clearance: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
+                                     doc="wheel face to worm tip, rule 0.15 R")
+    roller_u_min: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                    doc="roller free end along u, rule root radius + "
+                                        "root_clearance")
+    roller_u_max: float | None = _p(None, float, 0.0, 2500.0, lo_open=True, unit="mm",
+                                    doc="wheel face along u, rule tip radius + tip_clearance")
+    worm_length: float | None = _p(None, float, 0.0, 10000.0, lo_open=True, unit="mm",
+                                   doc="worm length, centred on z1 = 0; rule: longest valid worm")
     hand: Hand = _p(Hand.RIGHT, str, choices=Hand, doc="thread hand")
-    layout: Layout = _p(
-        Layout.SINGLE,
-        str,
-        choices=Layout,
-        doc="single: both flanks enveloped; split: two sections, one flank each",
-    )
-    split_gap: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="axial gap between the two sections of a split worm, rule R",
-    )
-    flank_relief: float = _p(
-        0.1,
-        float,
-        0.0,
-        10.0,
-        lo_open=True,
-        unit="mm",
-        doc="relief of the passive flank of a split worm section",
-    )
-    print_clearance: float = _p(
-        0.0,
-        float,
-        0.0,
-        2.0,
-        unit="mm",
-        doc="3D printing: every worm flank moved this far into the worm "
-        "(0.1-0.3 mm for printed parts; 0 for machining)",
-    )
-    min_thread_land: float | None = _p(
-        None, float, 0.0, 1000.0, unit="mm", doc="smallest axial thread land at the tip, rule 0.1 R"
-    )
-    min_roller_gap: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        unit="mm",
-        doc="smallest gap between neighbouring rollers, rule 0.2 R",
-    )
-    worm_bore_diameter: float = _p(
-        0.0, float, 0.0, 5000.0, unit="mm", doc="worm bore diameter, 0 for a solid worm"
-    )
+    layout: Layout = _p(Layout.SINGLE, str, choices=Layout,
+                     doc="single: both flanks enveloped; split: two sections, one flank each")
+    split_gap: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                 doc="axial gap between the two sections of a split worm, rule R")
+    flank_relief: float = _p(0.1, float, 0.0, 10.0, lo_open=True, unit="mm",
+                             doc="relief of the passive flank of a split worm section")
+    print_clearance: float = _p(0.0, float, 0.0, 2.0, unit="mm",
+                                doc="3D printing: every worm flank moved this far into the worm "
+                                    "(0.1-0.3 mm for printed parts; 0 for machining)")
+    min_thread_land: float | None = _p(None, float, 0.0, 1000.0, unit="mm",
+                                       doc="smallest axial thread land at the tip, rule 0.1 R")
+    min_roller_gap: float | None = _p(None, float, 0.0, 1000.0, unit="mm",
+                                      doc="smallest gap between neighbouring rollers, rule 0.2 R")
+    worm_bore_diameter: float = _p(0.0, float, 0.0, 5000.0, unit="mm",
+                                   doc="worm bore diameter, 0 for a solid worm")
     worm_chamfer: float = _p(0.5, float, 0.0, 100.0, unit="mm", doc="chamfer of the worm ends")
-    wheel_thickness: float | None = _p(
-        None, float, 0.0, 1000.0, lo_open=True, unit="mm", doc="wheel disk thickness, rule 1.5 R"
-    )
-    wheel_bore_diameter: float | None = _p(
-        None, float, 0.0, 10000.0, unit="mm", doc="wheel bore diameter, rule 0.3 a"
-    )
-    pin_diameter: float | None = _p(
-        None, float, 0.0, 1000.0, lo_open=True, unit="mm", doc="roller pin diameter, rule R"
-    )
+    wheel_thickness: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                       doc="wheel disk thickness, rule 1.5 R")
+    wheel_bore_diameter: float | None = _p(None, float, 0.0, 10000.0, unit="mm",
+                                           doc="wheel bore diameter, rule 0.3 a")
+    pin_diameter: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                    doc="roller pin diameter, rule R")
     # bore features for mounting (rules and sources: rollerworm.geometry.mounting)
-    worm_bore_feature: BoreFeatureKind = _p(
-        BoreFeatureKind.NONE,
-        str,
-        choices=BoreFeatureKind,
-        doc="worm bore feature: DIN 6885-1 keyway, double-D "
-        "flat or radial set screw hole; needs "
-        "worm_bore_diameter",
-    )
-    worm_keyway_width: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="worm keyway width b, rule DIN 6885-1 from the bore",
-    )
-    worm_keyway_depth: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="worm keyway depth beyond the bore, rule DIN 6885-1 hub depth t2",
-    )
-    worm_flat_depth: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="depth of each flat of a double-D worm bore, rule 0.1 x bore",
-    )
-    worm_setscrew_size: float | None = _p(
-        None,
-        float,
-        0.0,
-        100.0,
-        lo_open=True,
-        unit="mm",
-        doc="set screw thread M D (ISO 261 coarse), rule largest D <= bore/2",
-    )
-    wheel_bore_feature: BoreFeatureKind = _p(
-        BoreFeatureKind.NONE,
-        str,
-        choices=(BoreFeatureKind.NONE, BoreFeatureKind.KEYWAY),
-        doc="wheel bore feature: DIN 6885-1 keyway through disk and hub",
-    )
-    wheel_keyway_width: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="wheel keyway width b, rule DIN 6885-1 from the bore",
-    )
-    wheel_keyway_depth: float | None = _p(
-        None,
-        float,
-        0.0,
-        1000.0,
-        lo_open=True,
-        unit="mm",
-        doc="wheel keyway depth beyond the bore, rule DIN 6885-1 hub depth t2",
-    )
+    worm_bore_feature: BoreFeatureKind = _p(BoreFeatureKind.NONE, str,
+                                            choices=BoreFeatureKind,
+                                            doc="worm bore feature: DIN 6885-1 keyway, double-D "
+                                                "flat or radial set screw hole; needs "
+                                                "worm_bore_diameter")
+    worm_keyway_width: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                         doc="worm keyway width b, rule DIN 6885-1 from the bore")
+    worm_keyway_depth: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                         doc="worm keyway depth beyond the bore, rule DIN "
+                                             "6885-1 hub depth t2")
+    worm_flat_depth: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                       doc="depth of each flat of a double-D worm bore, "
+                                           "rule 0.1 x bore")
+    worm_setscrew_size: float | None = _p(None, float, 0.0, 100.0, lo_open=True, unit="mm",
+                                          doc="set screw thread M D (ISO 261 coarse), rule "
+                                              "largest D <= bore/2")
+    wheel_bore_feature: BoreFeatureKind = _p(BoreFeatureKind.NONE, str,
+                                             choices=(BoreFeatureKind.NONE,
+                                                      BoreFeatureKind.KEYWAY),
+                                             doc="wheel bore feature: DIN 6885-1 keyway through "
+                                                 "disk and hub")
+    wheel_keyway_width: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                          doc="wheel keyway width b, rule DIN 6885-1 from the bore")
+    wheel_keyway_depth: float | None = _p(None, float, 0.0, 1000.0, lo_open=True, unit="mm",
+                                          doc="wheel keyway depth beyond the bore, rule DIN "
+                                              "6885-1 hub depth t2")
     # load capacity (rollerworm.load; defaults and sources: docs/model.md section 11)
-    roller: str = _p(
-        NO_ROLLER,
-        str,
-        choices=designations(),
-        doc="catalogue roller (rollerworm.geometry.catalogue): sets R = D/2, the pin "
-        "diameter and the roller working length; 'none' for a plain roller",
-    )
-    worm_youngs_modulus: float = _p(
-        206000.0,
-        float,
-        1000.0,
-        1.0e6,
-        unit="MPa",
-        doc="Young's modulus of the worm (steel 206000 MPa)",
-    )
+    roller: str = _p(NO_ROLLER, str, choices=designations(),
+                     doc="catalogue roller (rollerworm.geometry.catalogue): sets R = D/2, the pin "
+                         "diameter and the roller working length; 'none' for a plain roller")
+    worm_youngs_modulus: float = _p(206000.0, float, 1000.0, 1.0e6, unit="MPa",
+                                    doc="Young's modulus of the worm (steel 206000 MPa)")
     worm_poisson_ratio: float = _p(0.3, float, 0.0, 0.5, doc="Poisson's ratio of the worm")
-    roller_youngs_modulus: float = _p(
-        206000.0,
-        float,
-        1000.0,
-        1.0e6,
-        unit="MPa",
-        doc="Young's modulus of the rollers (steel 206000 MPa)",
-    )
+    roller_youngs_modulus: float = _p(206000.0, float, 1000.0, 1.0e6, unit="MPa",
+                                      doc="Young's modulus of the rollers (steel 206000 MPa)")
     roller_poisson_ratio: float = _p(0.3, float, 0.0, 0.5, doc="Poisson's ratio of the rollers")
-    allowable_contact_pressure: float = _p(
-        1500.0,
-        float,
-        1.0,
-        10000.0,
-        unit="MPa",
-        doc="allowable Hertz pressure (1500 MPa: case-hardened steel, ISO 6336-5 quality MQ)",
-    )
-    lubricant_viscosity: float = _p(
-        0.194,
-        float,
-        1e-4,
-        100.0,
-        unit="Pa s",
-        doc="dynamic viscosity at the working temperature (ISO VG 220 "
-        "mineral oil at 40 C: 220 mm2/s x 880 kg/m3)",
-    )
-    lubricant_pressure_viscosity: float = _p(
-        20.0,
-        float,
-        0.0,
-        100.0,
-        unit="1/GPa",
-        doc="pressure-viscosity coefficient alpha of the lubricant (mineral oil about 20 1/GPa)",
-    )
-    worm_roughness: float = _p(
-        0.4, float, 0.0, 50.0, unit="um", doc="rms roughness Rq of the worm flank (ground: 0.4 um)"
-    )
-    roller_roughness: float = _p(
-        0.2,
-        float,
-        0.0,
-        50.0,
-        unit="um",
-        doc="rms roughness Rq of the roller (bearing outer ring: 0.2 um)",
-    )
-    friction_coefficient: float = _p(
-        0.05, float, 0.0, 1.0, doc="Coulomb friction coefficient of the lubricated contact"
-    )
+    allowable_contact_pressure: float = _p(1500.0, float, 1.0, 10000.0, unit="MPa",
+                                           doc="allowable Hertz pressure (1500 MPa: case-hardened "
+                                               "steel, ISO 6336-5 quality MQ)")
+    lubricant_viscosity: float = _p(0.194, float, 1e-4, 100.0, unit="Pa s",
+                                    doc="dynamic viscosity at the working temperature (ISO VG 220 "
+                                        "mineral oil at 40 C: 220 mm2/s x 880 kg/m3)")
+    lubricant_pressure_viscosity: float = _p(20.0, float, 0.0, 100.0, unit="1/GPa",
+                                             doc="pressure-viscosity coefficient alpha of the "
+                                                 "lubricant (mineral oil about 20 1/GPa)")
+    worm_roughness: float = _p(0.4, float, 0.0, 50.0, unit="um",
+                               doc="rms roughness Rq of the worm flank (ground: 0.4 um)")
+    roller_roughness: float = _p(0.2, float, 0.0, 50.0, unit="um",
+                                 doc="rms roughness Rq of the roller (bearing outer ring: 0.2 um)")
+    friction_coefficient: float = _p(0.05, float, 0.0, 1.0,
+                                     doc="Coulomb friction coefficient of the lubricated contact")
+    # fmt: on
 
     @classmethod
     def keys(cls) -> tuple[str, ...]:
