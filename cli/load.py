@@ -12,6 +12,7 @@ import os
 import sys
 
 from ..geometry.performance import ROLLER_SPINS
+from ..load.analysis import DEFAULT_SLICES, DEFAULT_STEPS
 from .options import assembly_errors, check_out_dir, error_option
 
 
@@ -30,10 +31,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "catalogue roller's life needs rolling)",
     )
     parser.add_argument(
-        "--steps", default=24, metavar="N", help="worm angles over one mesh cycle (default 24)"
+        "--steps",
+        default=DEFAULT_STEPS,
+        metavar="N",
+        help=f"worm angles over one mesh cycle (default {DEFAULT_STEPS})",
     )
     parser.add_argument(
-        "--slices", default=40, metavar="N", help="slices per contact line (default 40)"
+        "--slices",
+        default=DEFAULT_SLICES,
+        metavar="N",
+        help=f"slices per contact line (default {DEFAULT_SLICES})",
     )
     error_option(parser)
 

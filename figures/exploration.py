@@ -37,10 +37,11 @@ def plot_pareto(
         f"{len(results)} trials: {counts[COMPLETE]} complete, {counts[INFEASIBLE]} "
         f"infeasible, {counts[FAILED]} failed; {len(front)} on the Pareto front"
     )
-    values = np.array([r.values for r in complete], dtype=float).reshape(len(complete), -1)
-    front_v = np.array([r.values for r in front], dtype=float).reshape(len(front), -1)
-    best_v = np.array([r.values for r in best], dtype=float).reshape(len(best), -1)
     n = len(goals)
+    # (trials, goals) even with no trial complete: an empty plot, not a reshape error
+    values = np.array([r.values for r in complete], dtype=float).reshape(len(complete), n)
+    front_v = np.array([r.values for r in front], dtype=float).reshape(len(front), n)
+    best_v = np.array([r.values for r in best], dtype=float).reshape(len(best), n)
     integral = [
         bool(len(values)) and bool(np.all(values[:, k] == np.round(values[:, k]))) for k in range(n)
     ]
@@ -110,4 +111,15 @@ def plot_pareto(
                 ax.tick_params(labelsize=7)
         axes[0, 1].legend(fontsize=7, framealpha=0.6)
     fig.suptitle(title, fontsize=10)
+    if not complete:
+        fig.text(
+            0.5,
+            0.5,
+            "no trial is complete: nothing to plot (trials.csv gives the reasons)",
+            ha="center",
+            va="center",
+            fontsize=12,
+            color="tab:red",
+            bbox=dict(facecolor="white", edgecolor="tab:red"),
+        )
     return fig

@@ -132,6 +132,11 @@ class LoadResult:
     backlash_arcsec: tuple[float, ...] | None = None
 
 
+DEFAULT_STEPS = 24
+"""Worm angles over one mesh cycle of a load analysis."""
+DEFAULT_SLICES = 40
+"""Slices per contact line of a load analysis."""
+
 LOAD_RANGES: dict[str, Range] = {
     "torque_nm": Range(0.0, 1e7, lo_open=True, unit="N m"),
     "speed_rpm": Range(0.0, 1e5, lo_open=True, unit="1/min"),
@@ -158,8 +163,8 @@ def load_inputs(
     torque_nm: Any,
     speed_rpm: Any,
     roller_spin: str = RollerSpin.FIXED,
-    steps: Any = 24,
-    slices: Any = 40,
+    steps: Any = DEFAULT_STEPS,
+    slices: Any = DEFAULT_SLICES,
 ) -> LoadInputs:
     """Check the operating point of a load analysis against :data:`LOAD_RANGES`.
 
@@ -183,21 +188,6 @@ def load_inputs(
         int(LOAD_RANGES["steps"].check(steps, "steps")),
         int(LOAD_RANGES["slices"].check(slices, "slices")),
     )
-
-
-def check_load_inputs(
-    torque_nm: Any,
-    speed_rpm: Any,
-    roller_spin: str = RollerSpin.FIXED,
-    steps: Any = 24,
-    slices: Any = 40,
-) -> None:
-    """Validate the operating point of a load analysis: :func:`load_inputs` without its answer.
-
-    Raises:
-        ArgumentError, DesignError: As :func:`load_inputs`.
-    """
-    load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
 
 
 def _gaps(
@@ -283,8 +273,8 @@ def load_analysis(
     speed_rpm: float,
     errors: ErrorsArgument = None,
     roller_spin: str = RollerSpin.FIXED,
-    steps: int = 24,
-    slices: int = 40,
+    steps: int = DEFAULT_STEPS,
+    slices: int = DEFAULT_SLICES,
     progress: Callable[[], object] | None = None,
 ) -> LoadResult:
     """Load sharing, Hertz pressure, film, efficiency and roller life over a mesh cycle.
@@ -308,7 +298,7 @@ def load_analysis(
             ``speed_rpm``, ``steps``, ``slices``) or bad ``errors``.
         DesignError: A bad ``roller_spin``, or no roller that can carry the torque.
     """
-    check_load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
+    load_inputs(torque_nm, speed_rpm, roller_spin, steps, slices)
     p = design.params
     e_star = hertz.effective_modulus(
         p.worm_youngs_modulus, p.worm_poisson_ratio, p.roller_youngs_modulus, p.roller_poisson_ratio

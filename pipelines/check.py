@@ -11,6 +11,7 @@ from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from ..checker.defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE
 from ..contact.errors import AssemblyErrors
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
@@ -56,8 +57,8 @@ def design_and_worm(
 def run_check(
     params: DriveParams,
     worm_file: str | Path | None = None,
-    steps: int = 360,
-    tolerance: float = 0.01,
+    steps: int = DEFAULT_STEPS,
+    tolerance: float = DEFAULT_TOLERANCE,
     max_backlash_arcsec: float | None = None,
     phase_error_arcsec: float = 0.0,
     errors: AssemblyErrors | None = None,

@@ -31,7 +31,7 @@ from ..geometry.params import DriveParams
 from ..geometry.performance import pair_label
 from ..geometry.rules import resolve
 from ..geometry.wheel import roller_number
-from ..load.analysis import LoadResult, load_analysis
+from ..load.analysis import DEFAULT_SLICES, DEFAULT_STEPS, LoadResult, load_analysis
 
 LOAD_COLUMNS = (
     "pair",
@@ -180,8 +180,8 @@ def run_load(
     out: str | Path,
     errors: AssemblyErrors | None = None,
     roller_spin: str = RollerSpin.FIXED,
-    steps: int = 24,
-    slices: int = 40,
+    steps: int = DEFAULT_STEPS,
+    slices: int = DEFAULT_SLICES,
     progress: Callable[[], Any] | None = None,
 ) -> LoadRun:
     """Resolve the design, run the load analysis, write its three files into ``out``.

@@ -544,3 +544,40 @@ def test_real_cluster_loses_a_worker_and_every_trial_completes_once_as_in_the_se
         f"{k:02d}-trial-{r.number:04d}.toml" for k, r in enumerate(ranked, start=1)
     ]
     assert (out / "pareto.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_exploration_without_a_complete_trial_still_draws_its_plot():
+    # every trial refused (a space whose rollers collide): the run ends with its files, the
+    # plot saying so, not with a reshape error
+    from rollerworm.figures.exploration import plot_pareto
+
+    goals = tuple(Goal(*text.split(":")) for text in ("worm_length:min", "rollers_in_mesh_min:max"))
+    results = [
+        TrialResult(k, {"roller_radius": 9.0}, INFEASIBLE, reason="collide") for k in range(3)
+    ]
+    fig = plot_pareto(results, goals, front=())
+    texts = [t.get_text() for t in fig.texts]
+    assert "3 trials: 0 complete, 3 infeasible, 0 failed" in fig.get_suptitle()
+    assert any("no trial is complete" in t for t in texts)
+
+
+def test_a_study_of_the_earlier_layout_keeps_its_outcomes():
+    # before issue 23 each outcome sat in its trial's user attributes; a resumed run reads them
+    import optuna
+
+    outcome = "rollerworm_outcome"  # the key in study.db files, old and new
+
+    study = optuna.create_study(directions=["maximize"])
+    old = study.ask()
+    old.set_user_attr(outcome, {"state": "infeasible", "reason": "collide", "seconds": 0.5})
+    study.tell(old, state=optuna.trial.TrialState.FAIL)
+    new = study.ask()
+    study.set_user_attr(
+        f"{_OUTCOME}:{new.number}", {"state": "complete", "reason": "", "seconds": 0.25}
+    )
+    study.tell(new, [3.0])
+    got = stored_results(study)
+    assert [(r.number, r.state, r.reason, r.seconds, r.values) for r in got] == [
+        (0, INFEASIBLE, "collide", 0.5, None),
+        (1, COMPLETE, "", 0.25, (3.0,)),
+    ]
