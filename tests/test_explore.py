@@ -573,7 +573,7 @@ def test_a_study_of_the_earlier_layout_keeps_its_outcomes():
     study.tell(old, state=optuna.trial.TrialState.FAIL)
     new = study.ask()
     study.set_user_attr(
-        f"{_OUTCOME}:{new.number}", {"state": "complete", "reason": "", "seconds": 0.25}
+        f"{outcome}:{new.number}", {"state": "complete", "reason": "", "seconds": 0.25}
     )
     study.tell(new, [3.0])
     got = stored_results(study)
