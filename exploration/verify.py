@@ -10,6 +10,7 @@ built. A design passes when the audit and the check both pass.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..checker.defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE
@@ -113,9 +114,18 @@ def verify_best(
     k: int,
     steps: int = DEFAULT_STEPS,
     tolerance: float = DEFAULT_TOLERANCE,
-    progress=None,
+    progress: Callable[[Verification], object] | None = None,
 ) -> list[Verification]:
     """Verify the first ``k`` designs of the ranked front on the executor's workers.
+
+    Args:
+        executor: The :class:`~rollerworm.exploration.executor.Executor` that runs them.
+        base: CONFIG's parameters.
+        ranked: The ranked Pareto front.
+        k: How many of its first designs to verify.
+        steps: Check steps over one wheel pitch.
+        tolerance: Check tolerance, mm.
+        progress: Called with each :class:`Verification` as it finishes.
 
     Returns:
         One :class:`Verification` per design, in rank order.

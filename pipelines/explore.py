@@ -326,7 +326,12 @@ def explore(
                 )
             try:
                 verified = verify_best(
-                    executor, spec.base, ranked, verify, progress=vbar.update if vbar else None
+                    executor,
+                    spec.base,
+                    ranked,
+                    verify,
+                    # one step a verified design (tqdm's update takes a count, not the record)
+                    progress=(lambda _done: vbar.update()) if vbar else None,
                 )
             finally:
                 if vbar is not None:

@@ -581,3 +581,18 @@ def test_a_study_of_the_earlier_layout_keeps_its_outcomes():
         (0, INFEASIBLE, "collide", 0.5, None),
         (1, COMPLETE, "", 0.25, (3.0,)),
     ]
+
+
+@pytest.mark.proof
+def test_verify_with_progress_bars_draws_them_and_finishes(
+    sample_params, tmp_path, monkeypatch, capsys
+):
+    # interactive use: the verify bar counts the verified designs (it was handed the record)
+    from rollerworm.pipelines.explore import explore
+
+    monkeypatch.delenv("CI", raising=False)
+    done = explore(_spec(sample_params), 3, tmp_path / "out", workers=1, verify=1, quiet=False)
+    assert len(done.verified) == 1 and done.summary["status"] == "finished"
+    err = capsys.readouterr().err
+    assert "verify" in err and "1/1" in err
+    assert (tmp_path / "out" / "pareto.png").is_file()
