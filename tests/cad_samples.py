@@ -54,7 +54,18 @@ def audited(name: str):
 AUDIT_STL_TOLERANCE = 0.005  # mm
 
 
-@pytest.fixture(scope="module", params=CAD_SAMPLES)
+# every sample in the proof set; the default set keeps three (one of each hand, the split
+# layout) to stay under five minutes on two cores
+DEFAULT_SAMPLES = ("paper-a75-z20", "left-hand", "split")
+
+
+@pytest.fixture(
+    scope="module",
+    params=[
+        name if name in DEFAULT_SAMPLES else pytest.param(name, marks=pytest.mark.proof)
+        for name in CAD_SAMPLES
+    ],
+)
 def sample(request):
     """(name, design, model) for every sample drive."""
     design, model = built(request.param)
