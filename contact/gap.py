@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..geometry.arrays import FloatArray
 from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import Envelope, turned_about_axis
@@ -48,7 +49,6 @@ _GRID = 13  # samples along u before the golden-section refinement
 _GOLDEN = 26  # golden-section iterations (bracket of two grid cells -> 1e-5 of it)
 _INV_PHI = (math.sqrt(5) - 1) / 2
 
-FloatArray = NDArray[np.float64]
 Values = FloatArray | float
 """Flank parameters or angles: an array (broadcast against each other) or one number."""
 Geometry = tuple[FloatArray, FloatArray, FloatArray]

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..geometry.arrays import FloatArray
 from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS, turned_about_axis
@@ -31,8 +32,6 @@ from ..geometry.meshing import reach_angle
 from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
 from .placement import ARCMIN
-
-FloatArray = NDArray[np.float64]
 
 UNIT_ERRORS = {
     "centre_distance": 0.001,

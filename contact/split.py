@@ -15,8 +15,8 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-from numpy.typing import NDArray
 
+from ..geometry.arrays import FloatArray
 from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
@@ -25,7 +25,6 @@ from .errors import AssemblyErrors
 from .placement import Placement, worm_surfaces
 from .rollers import Rollers, surface_turns
 
-FloatArray = NDArray[np.float64]
 Turns = dict[str, FloatArray]
 """Flank -> signed turn per step (rad)."""
 

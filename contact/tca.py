@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..geometry.arrays import FloatArray
 from ..geometry.choices import Layout, flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
@@ -47,8 +48,6 @@ from .gap import (
 from .placement import Placement, Surface, worm_surfaces
 from .rollers import Rollers, surface_turns
 from .split import zero_backlash_shift
-
-FloatArray = NDArray[np.float64]
 
 DEFAULT_STEPS = 360
 MAX_STEPS = 100_000

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from numpy.typing import NDArray
 
 from ..geometry import catalogue
+from ..geometry.arrays import FloatArray
 from ..geometry.choices import Flank, RollerSpin
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
@@ -36,7 +36,6 @@ from .slices import LineSlices, line_slices
 if TYPE_CHECKING:
     from ..contact.errors import AssemblyErrors, ErrorsArgument
 
-FloatArray = NDArray[np.float64]
 
 EDGES = ("roller end", "wheel face", "worm tip")
 """Ends of a contact line that are edges of a body (a worm end is only the section's end)."""
