@@ -6,7 +6,9 @@ fresh interpreter and prints each time, the median and the target (4 s, issue 16
 checkout of an earlier commit) the old and the new build run interleaved, old then new, so
 both see the same machine state; it prints both medians, their ratio, and the medians of each
 phase from ``report.json`` ``timings`` and of the CPU time of the build's processes (``cpu_s``;
-the new build runs on two cores, so its wall time is below its CPU time on a quiet machine):
+the new build runs on two cores, so its wall time is below its CPU time on a quiet machine) and
+of the peak resident set of its processes (``peak_rss_mib``, the largest one, as
+``/usr/bin/time`` reports it); ``after_solids_s`` is ``total_s`` less the design and the solids:
 
     /work/venv/bin/python benchmarks/build_time.py [CONFIG] [--runs N] [--baseline PYTHON]
         [--set KEY=VALUE ...]
@@ -19,7 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
+import os
 import statistics
 import subprocess
 import sys
@@ -31,28 +33,29 @@ TARGET_S = 4.0
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def cpu_seconds() -> float:
-    """User + system CPU time of every finished, waited-for descendant so far, s."""
-    use = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return use.ru_utime + use.ru_stime
-
-
 def timed_build(python: str, config: str, extra=()) -> tuple[float, dict]:
-    """One whole-process build: (wall time s, report.json ``timings`` with its ``cpu_s``, the CPU
-    time of the build's processes, which a loaded machine inflates far less than the wall
-    time)."""
+    """One whole-process build: (wall time s, report.json ``timings`` with ``cpu_s``, the CPU
+    time of the build's processes, which a loaded machine inflates far less than the wall time,
+    and ``peak_rss_mib``, the largest resident set of any of them, MiB)."""
     with tempfile.TemporaryDirectory() as out:
-        cpu = cpu_seconds()
         start = time.perf_counter()
         # run in the output folder: from the repository, ``-m`` would import its rollerworm/
-        subprocess.run(
+        child = subprocess.Popen(
             [python, "-m", "rollerworm.cli", "build", config, "--out", out, "--quiet", *extra],
-            check=True,
             cwd=out,
         )
+        _, status, use = os.wait4(child.pid, 0)  # this build's processes only
         seconds = time.perf_counter() - start
+        child.returncode = os.waitstatus_to_exitcode(status)
+        if child.returncode:
+            raise subprocess.CalledProcessError(child.returncode, child.args)
         timings = json.loads((Path(out) / "report.json").read_text())["timings"]
-        timings["cpu_s"] = cpu_seconds() - cpu
+        # what follows the solids (the audit, the meshes, the preview, the files): the part of
+        # the build this benchmark's comparisons of issue 24 are about, apart from the worm's
+        timings["after_solids_s"] = timings["total_s"] - timings["design_s"]
+        timings["after_solids_s"] -= timings["worm_and_wheel_s"]
+        timings["cpu_s"] = use.ru_utime + use.ru_stime
+        timings["peak_rss_mib"] = use.ru_maxrss / 1024  # Linux: KiB
     return seconds, timings
 
 
@@ -107,7 +110,9 @@ def main() -> int:
             times[label].append(seconds)
             reports[label].append(timings)
             print(
-                f"run {k + 1} {label}: {seconds:.2f} s (CPU {timings['cpu_s']:.2f} s)", flush=True
+                f"run {k + 1} {label}: {seconds:.2f} s (CPU {timings['cpu_s']:.2f} s, "
+                f"peak RSS {timings['peak_rss_mib']:.0f} MiB)",
+                flush=True,
             )
     medians = {label: statistics.median(t) for label, t in times.items()}
     print(f"\nwhole process, median of {args.runs}:")

@@ -9,7 +9,7 @@ random-design script and the tests.
 from __future__ import annotations
 
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -139,13 +139,14 @@ class WormAudit:
         flank_points: Random analytic points measured (both flanks).
         step_solids: Solids read back from STEP.
         step_volume_mm3: Their volume.
-        stl_tolerance_mm: Linear deflection of the STL triangulation.
+        stl_tolerance_mm: Linear deflection the checked triangulation was made at, mm.
         stl_triangles: Its triangle count.
         stl_open_edges: Directed edges without one opposite twin (0: watertight).
         stl_volume_mm3: Its enclosed volume.
         self_intersects: BOPAlgo_CheckerSI verdict.
         failures: One line per failed criterion; empty when the worm is sound.
-        triangulation: ``(vertices (n, 3), triangles (m, 3))`` of the STL check, for reuse.
+        triangulation: ``(vertices (n, 3), triangles (m, 3))`` of the checked
+            :class:`WormMesh` (in ``rollerworm build``, the one its mesh files hold).
     """
 
     solids: int
@@ -185,6 +186,34 @@ class WormAudit:
         """
         return None if self.stl_tolerance_mm is None else self.stl_tolerance_mm * self.area_mm2
 
+    def with_mesh(self, mesh: WormMesh) -> WormAudit:
+        """This audit with the triangulation checked: watertight, and its volume within
+        ``mesh.tolerance_mm x area`` of the B-rep's (:attr:`stl_volume_bound_mm3`).
+
+        Raises:
+            ValueError: The audit has a triangulation checked already.
+        """
+        if self.stl_tolerance_mm is not None:
+            raise ValueError("the audit has checked a triangulation already")
+        failures = list(self.failures)
+        if mesh.open_edges:
+            failures.append(f"STL not watertight: {mesh.open_edges} open edges")
+        bound = mesh.tolerance_mm * self.area_mm2
+        if not abs(mesh.volume_mm3 - self.volume_mm3) <= bound:
+            failures.append(
+                f"STL volume {mesh.volume_mm3:.6g} vs B-rep {self.volume_mm3:.6g} mm^3, "
+                f"more than deflection x area = {bound:.4g} mm^3 apart"
+            )
+        return replace(
+            self,
+            stl_tolerance_mm=mesh.tolerance_mm,
+            stl_triangles=int(len(mesh.triangles)),
+            stl_open_edges=mesh.open_edges,
+            stl_volume_mm3=mesh.volume_mm3,
+            failures=tuple(failures),
+            triangulation=(mesh.vertices, mesh.triangles),
+        )
+
     def figures(self) -> dict:
         """The measured values as a flat, JSON-ready dict (no triangulation)."""
         out = {k: v for k, v in self.__dict__.items() if k not in ("triangulation", "failures")}
@@ -197,6 +226,51 @@ class WormAudit:
         return out
 
 
+@dataclass(frozen=True)
+class WormMesh:
+    """The one triangulation of a worm: the audit checks it and the mesh files are written
+    from it (``rollerworm build`` meshes its worm once).
+
+    Attributes:
+        tolerance_mm: Linear deflection BRepMesh was asked for, mm.
+        vertices: (n, 3) vertex coordinates in S1, mm (float32 values, see
+            :func:`~rollerworm.cad.tessellation.tessellate`).
+        triangles: (m, 3) vertex indices, outward winding.
+        open_edges: Directed edges without one opposite twin once the mesh is stored as an STL
+            file stores it (float32 corners) and welded back as a reader does (0: watertight).
+        volume_mm3: Enclosed volume of that stored mesh, mm^3.
+    """
+
+    tolerance_mm: float
+    vertices: np.ndarray
+    triangles: np.ndarray
+    open_edges: int
+    volume_mm3: float
+
+
+def mesh_worm(shape, tolerance: float, parallel: bool = True) -> WormMesh:
+    """Triangulate a worm once for the audit and every mesh file.
+
+    One deflection serves both: the writers need ``tolerance`` (``stl_tolerance``), and the
+    audit's STL criterion ``|V_mesh - V_brep| <= deflection x area`` holds for a mesh of any
+    deflection as long as the bound uses the deflection the mesh was made at
+    (:attr:`WormMesh.tolerance_mm`, which :meth:`WormAudit.with_mesh` uses), so the audit needs
+    no triangulation of its own; a finer one would only tighten its bound at 2x the BRepMesh
+    time per halving.
+
+    Args:
+        shape: The worm (``TopoDS_Shape``) in S1.
+        tolerance: Linear deflection, mm.
+        parallel: See :func:`~rollerworm.cad.tessellation.tessellate`.
+    """
+    v, t = tessellate(shape, tolerance, parallel=parallel)
+    # as the STL file stores it (float32 corners) and a reader welds it back
+    v32, t32 = float32_welded(v, t)
+    return WormMesh(
+        float(tolerance), v, t, open_edge_count(t32), mesh_volume(v32.astype(float), t32)
+    )
+
+
 def audit_worm(
     design: Design,
     shape,
@@ -206,14 +280,21 @@ def audit_worm(
     step: bool | str | Path = False,
     stl_tolerance: float | None = None,
     self_intersection: bool = False,
+    mesh: WormMesh | None = None,
 ) -> WormAudit:
     """Measure a worm B-rep against every soundness criterion.
 
     Criteria: exactly one solid; BRepCheck valid; the flank within :data:`MAX_DEVIATION_MM` of
     ``flank_points`` random analytic points per flank; with ``step``, one solid read back whose
-    volume is within :data:`STEP_SHIFT_MM` x area; with ``stl_tolerance``, a watertight
-    triangulation whose volume is within deflection x area; with ``self_intersection``, no
-    self-interference (BOPAlgo_CheckerSI, the slowest check).
+    volume is within :data:`STEP_SHIFT_MM` x area; with ``stl_tolerance`` or ``mesh``, a
+    watertight triangulation whose volume is within deflection x area
+    (:meth:`WormAudit.with_mesh`); with ``self_intersection``, no self-interference
+    (BOPAlgo_CheckerSI, the slowest check).
+
+    Without a triangulation the audit uses only serial OCCT calls (BRepCheck, the integrals,
+    the projections, the STEP round trip), so it may run in a forked child
+    (:mod:`rollerworm.parallel.fork`) and get its mesh checks there after, with
+    :meth:`WormAudit.with_mesh`.
 
     Args:
         design: The drive the worm was built for.
@@ -222,8 +303,12 @@ def audit_worm(
         seed: Seed of those points.
         step: ``True`` writes a temporary STEP file and reads it back; a path reads back that
             (already written) file; ``False`` skips the round trip.
-        stl_tolerance: Linear deflection of the triangulation checked, mm; ``None`` skips it.
+        stl_tolerance: Linear deflection of the triangulation checked, mm; ``None`` skips it
+            (unless ``mesh`` is given). The triangulation is made with :func:`mesh_worm`.
         self_intersection: Also run BOPAlgo_CheckerSI.
+        mesh: A triangulation of ``shape`` made already (:func:`mesh_worm`, e.g. the one the
+            STL, 3MF and GLB files are written from), checked instead of making one;
+            ``stl_tolerance`` is then ignored, the mesh's own deflection counts.
 
     Returns:
         The :class:`WormAudit`.
@@ -264,27 +349,11 @@ def audit_worm(
                 f"{out['step_volume_mm3']:.6g} vs {volume:.6g} mm^3, more than "
                 f"{STEP_SHIFT_MM:g} mm x area = {bound:.4g} mm^3 apart"
             )
-    if stl_tolerance is not None:
-        v, t = tessellate(shape, stl_tolerance)
-        # as the STL file stores it (float32 corners) and a reader welds it back
-        v32, t32 = float32_welded(v, t)
-        out.update(
-            stl_tolerance_mm=stl_tolerance,
-            stl_triangles=int(len(t)),
-            stl_open_edges=open_edge_count(t32),
-            stl_volume_mm3=mesh_volume(v32.astype(float), t32),
-            triangulation=(v, t),
-        )
-        if out["stl_open_edges"]:
-            failures.append(f"STL not watertight: {out['stl_open_edges']} open edges")
-        bound = stl_tolerance * area
-        if not abs(out["stl_volume_mm3"] - volume) <= bound:
-            failures.append(
-                f"STL volume {out['stl_volume_mm3']:.6g} vs B-rep {volume:.6g} mm^3, "
-                f"more than deflection x area = {bound:.4g} mm^3 apart"
-            )
     if self_intersection:
         out["self_intersects"] = self_intersects(shape)
         if out["self_intersects"]:
             failures.append("BOPAlgo_CheckerSI finds a self-intersection")
-    return WormAudit(**out, failures=tuple(failures))
+    audit = WormAudit(**out, failures=tuple(failures))
+    if mesh is None and stl_tolerance is not None:
+        mesh = mesh_worm(shape, stl_tolerance)
+    return audit if mesh is None else audit.with_mesh(mesh)

@@ -43,7 +43,7 @@ from OCP.TopExp import TopExp_Explorer
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shape
 from OCP.TopTools import TopTools_ListOfShape
 
-from ..geometry.errors import DesignError
+from ..geometry.errors import InternalError
 
 SEW_TOLERANCE = 1e-4  # mm, neighbouring faces share grid lines, so their edges agree this well
 
@@ -71,7 +71,7 @@ def bspline_face(grid: np.ndarray):
     fit = GeomAPI_PointsToBSplineSurface()
     fit.Interpolate(arr, Approx_IsoParametric)
     if not fit.IsDone():
-        raise RuntimeError("B-spline surface fit failed")
+        raise InternalError("the B-spline surface fit of a groove face failed")
     return BRepBuilderAPI_MakeFace(fit.Surface(), 1e-7).Face()
 
 
@@ -85,19 +85,20 @@ def sew_solid(faces, tol: float = SEW_TOLERANCE):
     """Sew faces into one closed shell and make an outward-oriented solid of it.
 
     Raises:
-        RuntimeError: The faces leave free edges or do not form exactly one shell.
+        InternalError: The faces leave free edges or do not form exactly one shell.
     """
     sew = BRepBuilderAPI_Sewing(tol)
     for f in faces:
         sew.Add(f)
     sew.Perform()
     if sew.NbFreeEdges() or sew.NbMultipleEdges():
-        raise RuntimeError(
-            f"sewing left {sew.NbFreeEdges()} free and {sew.NbMultipleEdges()} multiple edges"
+        raise InternalError(
+            f"sewing the groove left {sew.NbFreeEdges()} free and "
+            f"{sew.NbMultipleEdges()} multiple edges"
         )
     shells = subshapes(sew.SewedShape(), TopAbs_SHELL)
     if len(shells) != 1:
-        raise RuntimeError(f"sewing gave {len(shells)} shells, expected 1")
+        raise InternalError(f"sewing the groove gave {len(shells)} shells, expected 1")
     solid = BRepBuilderAPI_MakeSolid(TopoDS.Shell_s(shells[0])).Solid()
     BRepLib.OrientClosedSolid_s(solid)
     return solid
@@ -158,7 +159,7 @@ def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
         tools: Shapes cut away or fused.
 
     Raises:
-        RuntimeError: OCCT reports an error.
+        InternalError: OCCT reports an error.
     """
     op = BRepAlgoAPI_Cut() if kind == "cut" else BRepAlgoAPI_Fuse()
     op.SetArguments(_as_list(arguments))
@@ -166,7 +167,7 @@ def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
     op.SetRunParallel(True)
     op.Build()
     if not op.IsDone():
-        raise RuntimeError(f"Boolean {kind} failed")
+        raise InternalError(f"the Boolean {kind} failed in OCCT")
     if kind == "fuse":
         op.SimplifyResult()
     return op.Shape()
@@ -242,11 +243,13 @@ def single_solid(shape, what: str):
     """The only solid of ``shape``.
 
     Raises:
-        DesignError: The shape holds no solid or several (the geometry came apart).
+        InternalError: The shape holds no solid or several: on a design that passed the rules
+            this is the CAD kernel failing (a Boolean that came out empty), not the user's
+            mistake.
     """
     solids = subshapes(shape, TopAbs_SOLID)
     if len(solids) != 1:
-        raise DesignError(f"{what} came out as {len(solids)} solids instead of one")
+        raise InternalError(f"{what} came out as {len(solids)} solids instead of one")
     return TopoDS.Solid_s(solids[0])
 
 

@@ -24,13 +24,21 @@ a plain bore is turned with the blank.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import pairwise
 
 from ..geometry import mounting
 from ..geometry.design import Design
-from ..geometry.errors import DesignError
-from ..geometry.groove import N_S, Groove, cap_grid, sample_groove, split_neck_radius
+from ..geometry.errors import DesignError, InternalError
+from ..geometry.groove import (
+    ANGLE_MARGIN,
+    N_PHI,
+    N_S,
+    Groove,
+    cap_grid,
+    sample_groove,
+    split_neck_radius,
+)
 from . import surfaces as sf
 
 
@@ -43,12 +51,14 @@ class WormSolid:
         grooves: The sampled groove of each section (one entry; two for a split worm).
         bottom_min_radius: True smallest radius of the groove bottom inside the worm, mm.
         neck_radius: Radius of the neck joining split sections, mm (None for one section).
+        construction: How the solid was made, for ``report.json`` (the fallbacks tried).
     """
 
     shape: object
     grooves: tuple
     bottom_min_radius: float
     neck_radius: float | None
+    construction: str
 
 
 def groove_faces(groove: Groove) -> list:
@@ -73,9 +83,9 @@ def groove_faces(groove: Groove) -> list:
     return faces
 
 
-def _section(design: Design, z_range, offsets):
+def _section(design: Design, z_range, offsets, sampling: GrooveSampling):
     """One worm section: its blank minus the grooves of every start, and the sampled groove."""
-    groove = sample_groove(design, offsets, z_range)
+    groove = sample_groove(design, offsets, z_range, sampling.margin, sampling.columns)
     shell = sf.sew_solid(groove_faces(groove))
     grooves = [shell] + [
         sf.rotated_z(shell, 2 * math.pi * k / design.z1) for k in range(1, design.z1)
@@ -134,8 +144,43 @@ def bore_tools(design: Design, z0: float, z1: float) -> list:
     return [sf.cylinder_z(r, z0, z1), sf.rotated_z(feature, mounting.WORM_FEATURE_ANGLE)]
 
 
+@dataclass(frozen=True)
+class GrooveSampling:
+    """How the groove is sampled for the Boolean cut.
+
+    Attributes:
+        margin: Wheel angle by which the groove continues beyond the last roller position
+            that touches the blank, rad (the groove there lies outside the blank).
+        columns: Grid columns per band of half a worm turn.
+    """
+
+    margin: float = ANGLE_MARGIN
+    columns: int = N_PHI
+
+    def describe(self) -> str:
+        """The sampling in words, for ``report.json``."""
+        return f"groove continued {math.degrees(self.margin):.1f} deg, {self.columns} columns"
+
+
+# tried in this order until the cut gives one valid solid; every one makes the same worm (the
+# flanks fit eq. (22) within 1 um each way, the groove beyond the rollers' reach lies outside
+# the blank), but each lays the bands' shared columns elsewhere: OCCT's cut of some short worms
+# came out empty or invalid with one layout and whole with the next, seemingly at random
+SAMPLINGS = (
+    GrooveSampling(),
+    *(GrooveSampling(margin=math.radians(deg)) for deg in (1.7, 2.9, 1.1, 2.3, 4.1)),
+    GrooveSampling(columns=21),
+    GrooveSampling(columns=29),
+)
+
+
 def build_worm(design: Design) -> WormSolid:
     """Build the worm solid of a design.
+
+    The Boolean cut is tried with the groove sampled as in ``SAMPLINGS``, in order, until it
+    gives one valid solid: OCCT's cut of some short worms came out empty or invalid with the
+    first sampling and whole with another (a = 150, Z2 = 120, R = 3.5, worm length 15.0 to
+    16.0 mm). ``construction`` names the sampling used and the failures before it.
 
     Args:
         design: A resolved drive.
@@ -144,11 +189,32 @@ def build_worm(design: Design) -> WormSolid:
         The worm as one valid solid with its construction figures.
 
     Raises:
-        DesignError: The groove leaves no depth, the bore or its feature cuts the neck of a
-            split worm, or
-            the solid does not come out as one piece.
+        DesignError: The groove leaves no depth, or the bore or its feature cuts the neck of
+            a split worm.
+        InternalError: No sampling gave one valid solid.
     """
-    sections = [_section(design, z, off) for z, off in design.sections()]
+    from .audit import is_valid
+
+    failed: list[str] = []
+    for k, sampling in enumerate(SAMPLINGS):
+        try:
+            worm = _cut_worm(design, sampling)
+        except InternalError as exc:
+            failed.append(f"{sampling.describe()}: {exc}")
+            continue
+        if k and not is_valid(worm.shape):  # the first attempt is audited by the caller
+            failed.append(f"{sampling.describe()}: the solid is not valid (BRepCheck)")
+            continue
+        how = f"Boolean cut of the blank by the groove ({sampling.describe()})"
+        if failed:
+            how += f" after {'; '.join(failed)}"
+        return replace(worm, construction=how)
+    raise InternalError("the worm could not be made by the Boolean cut: " + "; ".join(failed))
+
+
+def _cut_worm(design: Design, sampling: GrooveSampling) -> WormSolid:
+    """The worm by Boolean cuts of the blank by the groove sampled as ``sampling`` says."""
+    sections = [_section(design, z, off, sampling) for z, off in design.sections()]
     grooves = tuple(g for _, g in sections)
     half = design.worm_length / 2
     bottom = min(g.bottom_min_radius((-half, half)) for g in grooves)
@@ -180,4 +246,4 @@ def build_worm(design: Design) -> WormSolid:
     tools = bore_tools(design, -half - 1.0, half + 1.0)
     if tools:  # the bore feature: one more cut, after the grooves, on fresh arguments
         shape = sf.boolean("cut", [shape], tools)
-    return WormSolid(sf.single_solid(shape, "the worm"), grooves, bottom, neck)
+    return WormSolid(sf.single_solid(shape, "the worm"), grooves, bottom, neck, "")

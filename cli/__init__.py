@@ -3,7 +3,8 @@ module per command.
 
 Every command takes a design file, ``--set key=value`` overrides and ``--quiet``. A user
 mistake (bad key, bad value, invalid design, unreadable file) prints one line on stderr and
-exits 2; there is never a traceback for it.
+exits 2; there is never a traceback for it. A bug (an ``InternalError`` or any unexpected
+exception) exits 3 with one line and where to report it (:func:`main`).
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ import sys
 from types import ModuleType
 
 from ..export.atomic import OutputError
-from ..geometry.errors import DesignError, RollerwormError
+from ..geometry.errors import DesignError, InternalError, RollerwormError
 from . import analyze, build, check, explore, info, load, machine, sweep, tca
 
 # command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
@@ -70,17 +71,29 @@ def _parser() -> argparse.ArgumentParser:
     return root
 
 
+REPORT_TO = "to the rollerworm project's issue tracker"
+"""Where an internal error (exit 3) is reported (the project has no public address yet)."""
+
+DEBUG_VARIABLE = "ROLLERWORM_DEBUG"
+"""``ROLLERWORM_DEBUG=1`` prints the traceback of an internal error too."""
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``rollerworm`` console script; returns the exit code.
 
     Exit codes: 0 success; 2 a user mistake (``DesignError``: bad key, value or design, an
     ``--out`` that is not a writable folder; ``ArgumentError``: a bad option, named by its flag
-    (:func:`rollerworm.cli.flags.message`); ``ClusterError``: a ``--scheduler`` that cannot be
-    reached or has no worker); 1 a file that could not be written
+    (:func:`rollerworm.cli.flags.message`), or an ``--out`` folder another command is writing
+    (``FolderInUseError``); ``ClusterError``: a ``--scheduler`` that cannot be reached or has
+    no worker); 1 a file that could not be written
     completely (``OutputError``: disk full, I/O error; no file is left half-written, and
     ``build`` removes every file of the build), a broken CAD installation before ``build`` or
     ``check`` (:func:`rollerworm.cad.environment.ocp_problem`), or a ``check`` that fails;
-    130 interrupted. Errors 1 and 2 print one line ``rollerworm: error: ...``.
+    3 an internal error (``InternalError``: the program or the CAD kernel failed on an input
+    that passed every check, or any other unexpected exception), printed as
+    ``rollerworm: internal error: ...`` and a second line saying where to report it, the
+    traceback only when ``ROLLERWORM_DEBUG=1``; 130 interrupted. Errors 1 and 2 print one line
+    ``rollerworm: error: ...``.
     """
     from ..geometry.params import load_params
 
@@ -95,6 +108,8 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"rollerworm: error: {problem}", file=sys.stderr)
                 return 1
         return int(args._module.run(args, params))
+    except InternalError as exc:
+        return _internal_error(exc)
     except (RollerwormError, OutputError) as exc:
         from .flags import message
 
@@ -104,6 +119,30 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("rollerworm: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # noqa: BLE001 - a bug: reported as one, never as a raw traceback
+        return _internal_error(exc)
+
+
+def _internal_error(exc: Exception) -> int:
+    """Print an internal error: its line, where to report it and, with ``ROLLERWORM_DEBUG=1``,
+    the traceback before them; returns the exit code 3."""
+    import os
+
+    from .flags import one_line
+
+    if os.environ.get(DEBUG_VARIABLE) == "1":
+        import traceback
+
+        traceback.print_exception(exc, file=sys.stderr)
+    text, kind = one_line(str(exc)), type(exc).__name__
+    if not isinstance(exc, InternalError):  # a bug that raised no rollerworm error: name it
+        text = f"{kind}: {text}" if text else kind
+    print(f"rollerworm: internal error: {text or kind}", file=sys.stderr)
+    print(
+        f"please report this {REPORT_TO} with the design file and the output of 'rollerworm info'",
+        file=sys.stderr,
+    )
+    return 3
 
 
 def console() -> None:

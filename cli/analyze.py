@@ -11,7 +11,7 @@ import argparse
 import math
 
 from ..geometry.performance import ROLLER_SPINS
-from .options import check_out_dir, phi1_deg
+from .options import check_out_dir, hold_out, phi1_deg
 
 
 def add_mesh_options(parser: argparse.ArgumentParser) -> None:
@@ -47,7 +47,8 @@ def run(args: argparse.Namespace, params) -> int:
     check_out_dir(args.out)
     from ..pipelines.analysis import run_analyze
 
-    done = run_analyze(params, phi1, args.roller_spin, args.out)
+    with hold_out(args.out, "analyze"):
+        done = run_analyze(params, phi1, args.roller_spin, args.out)
     analysis, paths = done.analysis, done.paths
     if not args.quiet:
         print(

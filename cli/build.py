@@ -8,7 +8,7 @@ from __future__ import annotations
 import sys
 
 from ..geometry.errors import DesignError
-from .options import check_out_dir, number_option, phi1_deg
+from .options import check_out_dir, hold_out, number_option, phi1_deg
 
 DEFAULT_FORMATS = "step,stl,glb"
 FORMATS = ("step", "stl", "3mf", "glb")
@@ -58,32 +58,34 @@ def formats_option(text: str) -> set[str]:
 def run(args, params) -> int:
     """``rollerworm build``: write the solids and the report into ``--out``; 0 when the worm
     passes its audit (:func:`rollerworm.cad.audit.audit_worm`), 1 when it does not."""
-    # every option is checked before anything is created or removed
+    # every option is checked before anything is created or removed; the folder is locked
+    # from before its first file until after its last
     chosen = formats_option(args.formats)
     tolerance = number_option(
         args.stl_tolerance, "--stl-tolerance", 0.0, 10.0, lo_open=True, unit="mm"
     )
     angle = phi1_deg(args.phi1)
     check_out_dir(args.out)
-    from tqdm import tqdm
+    with hold_out(args.out, "build"):
+        from tqdm import tqdm
 
-    from ..pipelines.build import build_steps, write_build
+        from ..pipelines.build import build_steps, write_build
 
-    bar = tqdm(
-        total=len(build_steps(chosen)),
-        disable=args.quiet or not sys.stderr.isatty(),
-        unit="step",
-        desc="build",
-    )
+        bar = tqdm(
+            total=len(build_steps(chosen)),
+            disable=args.quiet or not sys.stderr.isatty(),
+            unit="step",
+            desc="build",
+        )
 
-    def progress(name):
-        bar.set_postfix_str(name)
-        bar.update()
+        def progress(name):
+            bar.set_postfix_str(name)
+            bar.update()
 
-    try:
-        report = write_build(params, args.out, angle, tolerance, chosen, progress)
-    finally:
-        bar.close()
+        try:
+            report = write_build(params, args.out, angle, tolerance, chosen, progress)
+        finally:
+            bar.close()
     if not args.quiet:
         print(
             f"wrote {len(report['files'])} files to {args.out} in "

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import argparse
 
-from .options import check_out_dir, number_option
+from .options import check_out_dir, hold_out, number_option
 
 TRIALS_LIMIT = 100_000
 
@@ -125,12 +125,13 @@ def run(args: argparse.Namespace, params) -> int:
     goals = parse_goals(args.objective, settings)
     out = check_out_dir(args.out)
     spec = SearchSpec(params, space, goals, settings, seed, batch)
-    resumed = check_resumable(out / STORAGE_FILE, spec)
     from ..pipelines.explore import explore
 
-    result = explore(
-        spec, trials, out, scheduler, workers, verify, args.quiet, source=str(args.config)
-    )
+    with hold_out(out, "explore"):  # study.db is read (resumed) and written under the lock
+        resumed = check_resumable(out / STORAGE_FILE, spec)
+        result = explore(
+            spec, trials, out, scheduler, workers, verify, args.quiet, source=str(args.config)
+        )
     if not args.quiet:
         s = result.summary
         t = s["trials"]

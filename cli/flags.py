@@ -43,9 +43,10 @@ FLAGS: dict[str, str] = {
     "batch": "--batch",
     "torque": "--torque",
     "speed": "--speed",
-    # analyze, build
+    # analyze, build; every command writing a folder
     "phi1_deg": "--phi1",
     "stl_tolerance": "--stl-tolerance",
+    "out": "--out",
 }
 """Python argument -> option. One assembly error ``errors["NAME"]`` is ``--error NAME=VALUE``
 (:func:`render`); ``errors`` alone (an unknown error name) is ``--error``."""
@@ -99,5 +100,9 @@ def message(exc: BaseException) -> str:
     from ..exploration.executor import ClusterError
     from ..geometry.errors import ArgumentError
 
-    text = render(exc) if isinstance(exc, (ArgumentError, ClusterError)) else str(exc)
+    return one_line(render(exc) if isinstance(exc, (ArgumentError, ClusterError)) else str(exc))
+
+
+def one_line(text: str) -> str:
+    """``text`` on one line: its non-blank lines, stripped, joined by ``; ``."""
     return "; ".join(line.strip() for line in text.splitlines() if line.strip())

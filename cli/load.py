@@ -13,7 +13,7 @@ import sys
 
 from ..geometry.performance import ROLLER_SPINS
 from ..load.analysis import DEFAULT_SLICES, DEFAULT_STEPS
-from .options import assembly_errors, check_out_dir, error_option
+from .options import assembly_errors, check_out_dir, error_option, hold_out
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -55,26 +55,27 @@ def run(args: argparse.Namespace, params) -> int:
     check_out_dir(args.out)
     from ..pipelines.load import run_load
 
-    bar = None
-    if not args.quiet and sys.stderr.isatty() and os.environ.get("CI") != "true":
-        from tqdm import tqdm
+    with hold_out(args.out, "load"):
+        bar = None
+        if not args.quiet and sys.stderr.isatty() and os.environ.get("CI") != "true":
+            from tqdm import tqdm
 
-        bar = tqdm(total=steps, desc="load", unit="angle", file=sys.stderr, leave=False)
-    try:
-        done = run_load(
-            params,
-            torque,
-            speed,
-            args.out,
-            errors,
-            args.roller_spin,
-            steps,
-            slices,
-            progress=bar.update if bar else None,
-        )
-    finally:
-        if bar:
-            bar.close()
+            bar = tqdm(total=steps, desc="load", unit="angle", file=sys.stderr, leave=False)
+        try:
+            done = run_load(
+                params,
+                torque,
+                speed,
+                args.out,
+                errors,
+                args.roller_spin,
+                steps,
+                slices,
+                progress=bar.update if bar else None,
+            )
+        finally:
+            if bar:
+                bar.close()
     design, result, paths = done.design, done.result, done.paths
     if not args.quiet:
         pm, hm = result.pressure_max, result.film_min

@@ -19,7 +19,7 @@ from ..machining.options import (
     RPM_RANGE,
     TOLERANCE_RANGE,
 )
-from .options import check_out_dir
+from .options import check_out_dir, hold_out
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -86,7 +86,8 @@ def run(args: argparse.Namespace, params) -> int:
     check_out_dir(args.out)
     from ..pipelines.machine import run_machine
 
-    done = run_machine(params, options, args.out, str(args.config))
+    with hold_out(args.out, "machine"):
+        done = run_machine(params, options, args.out, str(args.config))
     paths, s = done.paths, done.summary
     if not args.quiet:
         print(

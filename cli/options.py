@@ -12,12 +12,14 @@ option name.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import os
 from collections.abc import Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from ..export.folder import locked_dir
 from ..geometry.errors import DesignError
 from ..geometry.numbers import checked_number
 
@@ -100,6 +102,28 @@ def check_out_dir(text: str | os.PathLike) -> Path:
     if not os.access(anchor, os.W_OK | os.X_OK):
         raise DesignError(f"{shown} is not writable ({str(anchor)!r})", "--out")
     return path
+
+
+def hold_out(
+    text: str | os.PathLike[str] | None, command: str
+) -> contextlib.AbstractContextManager[Path | None]:
+    """The lock a command holds on its ``--out`` folder from before its first file until after
+    its last (:func:`rollerworm.export.folder.locked_dir`); nothing when ``--out`` is not given.
+
+    Entering it creates the folder (removed again if the command leaves it empty without
+    writing); call it after every option is checked (:func:`check_out_dir`).
+
+    Args:
+        text: The ``--out`` option, ``None`` when the command writes no folder.
+        command: The command's name, shown to a command refused meanwhile, e.g. ``"build"``.
+
+    Raises:
+        FolderInUseError: On entering, naming ``--out`` and the other command holding it
+            (``ArgumentError``, exit 2); nothing in the folder was touched.
+    """
+    if text is None:
+        return contextlib.nullcontext()
+    return locked_dir(text, f"rollerworm {command}")
 
 
 def study_param(name: str) -> type:

@@ -16,7 +16,7 @@ import json
 from ..contact.tca import DEFAULT_STEPS, check_split_shift, check_steps
 from ..geometry.choices import Layout
 from ..geometry.envelope import FLANKS
-from .options import assembly_errors, check_out_dir, error_option
+from .options import assembly_errors, check_out_dir, error_option, hold_out
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -137,7 +137,8 @@ def run(args: argparse.Namespace, params) -> int:
     errors = _check_options(args)
     from ..pipelines.tca import run_tca
 
-    done = run_tca(params, errors, args.steps, args.split_shift, args.sensitivity, args.out)
+    with hold_out(args.out, "tca"):
+        done = run_tca(params, errors, args.steps, args.split_shift, args.sensitivity, args.out)
     if args.json:
         print(json.dumps(done.document, indent=1))
     elif not args.quiet:

@@ -24,7 +24,11 @@ twice the panel size and averaged down.
 
 from __future__ import annotations
 
+import importlib.metadata
 import math
+from dataclasses import dataclass
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
@@ -32,12 +36,16 @@ from ..cad.assembly import part_rgb
 from ..cad.tessellation import tessellate
 from ..geometry.choices import hand_of_sign
 from ..geometry.design import Design
-from .raster import CUT_SHADE, Camera, Part, render
+from .raster import BACKGROUND, CUT_SHADE, Camera, Part, render
 
 DPI = 110  # dots per inch of preview.png (pipelines.build writes it at this resolution)
 PANEL_INCHES = {"whole": (5.6, 5.0), "mesh": (6.4, 5.0)}  # (width, height)
 WHEEL_AXIS = np.array([0.0, 1.0, 0.0])  # in Sn, from the worm towards the disk (cad.assembly)
 _ANGULAR = 0.5  # rad, tessellation angular deflection of the preview meshes
+TITLE_INCHES, LEGEND_INCHES = 0.7, 0.3  # the bands above and below the panels
+SUPTITLE_INCHES = 0.08  # the title's top below the image's top edge
+TITLE_PT, CAPTION_PT, LEGEND_PT = 12.0, 10.0, 9.0  # font sizes
+CAPTION_PAD_PT = 6.0  # a panel caption's baseline above the panel
 
 
 def placed_meshes(model, tolerance: float, worm_mesh=None, parallel: bool = True):
@@ -176,40 +184,161 @@ def render_panels(design: Design, meshes, supersample: int = 2) -> dict:
     return frames
 
 
-def preview_figure(model, worm_mesh=None, parallel: bool = True):
-    """The preview figure of a drive model (Agg canvas; save it at :data:`DPI`).
+@dataclass(frozen=True)
+class Label:
+    """One line of text on the preview.
+
+    Attributes:
+        text: The text.
+        x: Anchor's distance from the image's left edge, pixels.
+        y: Anchor's distance from the image's top edge, pixels.
+        size_pt: Font size, points (at :data:`DPI`).
+        anchor: Pillow text anchor (``"mt"``: middle, top; ``"ms"``: middle, baseline;
+            ``"lm"``: left, middle).
+    """
+
+    text: str
+    x: float
+    y: float
+    size_pt: float
+    anchor: str
+
+
+@dataclass(frozen=True)
+class Swatch:
+    """One legend entry: a filled rectangle and its label.
+
+    Attributes:
+        box: ``(left, top, right, bottom)`` of the rectangle, pixels.
+        rgb: Its colour, sRGB in [0, 1].
+        label: The entry's text, left of the rectangle's right edge by the text pad.
+    """
+
+    box: tuple[float, float, float, float]
+    rgb: tuple[float, float, float]
+    label: Label
+
+
+def _px(points: float) -> float:
+    """Points to pixels at :data:`DPI`."""
+    return points * DPI / 72
+
+
+def legend_entries(centre_x: float, bottom: float) -> list[Swatch]:
+    """The legend: one swatch per part kind and one for the section faces, in a row centred on
+    ``centre_x`` whose lower edge is ``bottom`` (pixels from the top), spaced as matplotlib's
+    frameless ``fig.legend(loc="lower center")`` spaced the old preview's (handles 2.0 x 0.7
+    font sizes, text pad 0.8, column spacing 2.0, border pads 0.5 + 0.4)."""
+    fs = _px(LEGEND_PT)
+    names = [(n, part_colour(n)) for n in ("worm", "roller", "pin", "disk")]
+    r, g, b = (CUT_SHADE * c for c in part_colour("pin"))
+    names.append(("section (part colour, darker)", (r, g, b)))
+    widths = [_font(LEGEND_PT).getlength(n) for n, _ in names]
+    handle, pad, spacing = 2.0 * fs, 0.8 * fs, 2.0 * fs
+    total = sum(handle + pad + w for w in widths) + spacing * (len(names) - 1)
+    row = bottom - (0.5 + 0.4) * fs - 0.6 * fs  # the row's centre line: half a text line up
+    x, out = centre_x - total / 2, []
+    for (name, rgb), w in zip(names, widths, strict=True):
+        box = (x, row - 0.35 * fs, x + handle, row + 0.35 * fs)
+        out.append(Swatch(box, rgb, Label(name, x + handle + pad, row, LEGEND_PT, "lm")))
+        x += handle + pad + w + spacing
+    return out
+
+
+def layout(design: Design, phi1: float) -> tuple[tuple[int, int], dict[str, tuple[int, int]], list]:
+    """Where everything of the preview goes, in pixels at :data:`DPI`.
+
+    The image is the two panels side by side (:data:`PANEL_INCHES`) with
+    :data:`TITLE_INCHES` above them for the title and the panels' captions and
+    :data:`LEGEND_INCHES` below them for the legend.
+
+    Args:
+        design: The drive.
+        phi1: Worm angle, rad.
+
+    Returns:
+        ``(width, height)`` of the image, the top-left corner of each panel, and the
+        :class:`Label` and :class:`Swatch` items drawn over the white background.
+    """
+    (w1, h), (w2, _) = PANEL_INCHES["whole"], PANEL_INCHES["mesh"]
+    width, height = round((w1 + w2) * DPI), round((h + TITLE_INCHES + LEGEND_INCHES) * DPI)
+    top = round(TITLE_INCHES * DPI)
+    corners = {"whole": (0, top), "mesh": (round(w1 * DPI), top)}
+    caption_y = top - _px(CAPTION_PAD_PT)  # matplotlib's axes title: baseline 6 pt above
+    items: list = [
+        Label(
+            title(design) + f", worm angle {math.degrees(phi1):g} deg",
+            width / 2,
+            SUPTITLE_INCHES * DPI,
+            TITLE_PT,
+            "mt",
+        ),
+        Label("whole drive", w1 * DPI / 2, caption_y, CAPTION_PT, "ms"),
+        Label(
+            "mesh zone: wheel disk left out, pins cut at its face",
+            (w1 + w2 / 2) * DPI,
+            caption_y,
+            CAPTION_PT,
+            "ms",
+        ),
+    ]
+    items += legend_entries(width / 2, height)
+    return (width, height), corners, items
+
+
+@cache
+def _font(size_pt: float):
+    """DejaVu Sans (matplotlib's default font, found in its package data without importing
+    matplotlib) at ``size_pt`` points; Pillow's own default font where that file is missing."""
+    from PIL import ImageFont
+
+    try:  # the installed distribution's file, located without importing the package
+        dist = importlib.metadata.distribution("matplotlib")
+        path = Path(str(dist.locate_file("matplotlib/mpl-data/fonts/ttf/DejaVuSans.ttf")))
+    except importlib.metadata.PackageNotFoundError:
+        path = None
+    if path is not None and path.is_file():
+        return ImageFont.truetype(str(path), _px(size_pt))
+    return ImageFont.load_default(_px(size_pt))
+
+
+def _rgb8(rgb) -> tuple[int, int, int]:
+    """sRGB in [0, 1] as 8-bit channel values."""
+    r, g, b = (int(round(255 * min(max(float(c), 0.0), 1.0))) for c in rgb)
+    return r, g, b
+
+
+def preview_image(model, worm_mesh=None, parallel: bool = True) -> np.ndarray:
+    """The preview of a drive model: ``(height, width, 3)`` 8-bit sRGB at :data:`DPI`.
+
+    The panels are the z-buffer frames, one image pixel per pixel; the title, captions and
+    legend are drawn with Pillow (no matplotlib: its import was 0.7 s of a build's 1.5 s
+    preview).
 
     Args:
         model: A :class:`~rollerworm.cad.model.DriveModel`.
         worm_mesh: Optional worm triangulation in S1 (see :func:`placed_meshes`).
         parallel: See :func:`~rollerworm.cad.tessellation.tessellate`.
     """
-    from matplotlib.patches import Patch
-
-    from .canvas import new_figure
+    from PIL import Image, ImageDraw
 
     design = model.design
     frames = render_panels(design, placed_meshes(model, tolerance(design), worm_mesh, parallel))
-    (w1, h), (w2, _) = PANEL_INCHES["whole"], PANEL_INCHES["mesh"]
-    top, bottom = 0.7, 0.3  # inches: title, legend
-    width, height = w1 + w2, h + top + bottom
-    fig = new_figure(width, height, layout=None)
-    for x0, w, panel, label in (
-        (0, w1, "whole", "whole drive"),
-        (w1, w2, "mesh", "mesh zone: wheel disk left out, pins cut at its face"),
-    ):
-        ax = fig.add_axes((x0 / width, bottom / height, w / width, h / height))
-        ax.imshow(frames[panel].image, interpolation="none")  # one image pixel per dot
-        ax.set_axis_off()
-        ax.set_title(label, fontsize=10)
-    fig.suptitle(
-        title(design) + f", worm angle {math.degrees(model.phi1):g} deg",
-        fontsize=12,
-        y=1 - 0.08 / height,
-        va="top",
-    )
-    handles = [Patch(color=part_colour(n), label=n) for n in ("worm", "roller", "pin", "disk")]
-    r, g, b = (CUT_SHADE * c for c in part_colour("pin"))
-    handles.append(Patch(color=(r, g, b), label="section (part colour, darker)"))
-    fig.legend(handles=handles, loc="lower center", ncols=5, fontsize=9, frameon=False)
-    return fig
+    size, corners, items = layout(design, model.phi1)
+    canvas = Image.new("RGB", size, _rgb8(BACKGROUND))
+    for panel, corner in corners.items():
+        pixels = np.clip(np.rint(frames[panel].image * 255), 0, 255).astype(np.uint8)
+        canvas.paste(Image.fromarray(pixels, "RGB"), corner)
+    draw = ImageDraw.Draw(canvas)
+    for item in items:
+        if isinstance(item, Swatch):
+            draw.rectangle(tuple(round(c) for c in item.box), fill=_rgb8(item.rgb))
+            item = item.label
+        draw.text(
+            (item.x, item.y),
+            item.text,
+            fill=(0, 0, 0),
+            font=_font(item.size_pt),
+            anchor=item.anchor,
+        )
+    return np.asarray(canvas)

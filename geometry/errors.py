@@ -10,6 +10,10 @@ Every error rollerworm raises on purpose is a :class:`RollerwormError`:
 * ``rollerworm.exploration.executor.ClusterError``: a dask scheduler that cannot be reached or
   has no worker.
 * ``rollerworm.export.atomic.OutputError``: a file that cannot be written completely.
+* ``rollerworm.export.folder.FolderInUseError``: an output folder another process is writing
+  (an ``ArgumentError`` naming ``out``).
+* :class:`InternalError`: a failure of rollerworm itself or of the CAD kernel on an input that
+  passed every check; the command line exits 3 and asks for a bug report.
 
 ``DesignError`` and ``ArgumentError`` are also ``ValueError``s. All of them pickle with their
 attributes: they may come from a forked child (:mod:`rollerworm.parallel.fork`) or a dask worker.
@@ -81,3 +85,12 @@ class ArgumentError(RollerwormError, ValueError):
 
     def __reduce__(self) -> tuple[Any, ...]:
         return type(self), (self.argument, self.value, self.reason, self.unit, self.value_text)
+
+
+class InternalError(RollerwormError):
+    """A failure of the program or the CAD kernel on an input that passed every check.
+
+    Not the user's mistake: the design was valid, the options in range, yet a step that must
+    succeed did not (e.g. the worm came out as 0 solids instead of one). The command line prints
+    ``rollerworm: internal error: MESSAGE`` and where to report it, and exits 3.
+    """

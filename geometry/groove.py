@@ -78,18 +78,21 @@ def _smooth_max(a: FloatArray, b: FloatArray, width: float) -> FloatArray:
     return m + width * np.log(np.exp((a - m) / width) + np.exp((b - m) / width))
 
 
-def groove_phi2_range(design: Design, z_range: tuple[float, float]) -> tuple[float, float]:
+def groove_phi2_range(
+    design: Design, z_range: tuple[float, float], margin: float = ANGLE_MARGIN
+) -> tuple[float, float]:
     """Wheel angles (rad, right-hand model) at which the roller can touch the section blank.
 
     A roller at ``phi2`` has its axis at ``a sin phi2`` along the worm axis (mirrored for a
     left hand) and cannot reach the blank when it is more than R beyond the section, nor
-    when its near side is outside the tip circle (``reach_angle``).
+    when its near side is outside the tip circle (``reach_angle``). The range is widened by
+    ``margin`` (rad) at both ends.
     """
     zn = sorted(design.hand * z for z in z_range)
     reach = reach_angle(design)
     lo = math.asin(max(-1.0, min(1.0, (zn[0] - design.R) / design.a)))
     hi = math.asin(max(-1.0, min(1.0, (zn[1] + design.R) / design.a)))
-    return max(lo, -reach) - ANGLE_MARGIN, min(hi, reach) + ANGLE_MARGIN
+    return max(lo, -reach) - margin, min(hi, reach) + margin
 
 
 def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
@@ -123,7 +126,11 @@ def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
 
 
 def sample_groove(
-    design: Design, offsets: Mapping[str, float], z_range: tuple[float, float]
+    design: Design,
+    offsets: Mapping[str, float],
+    z_range: tuple[float, float],
+    margin: float = ANGLE_MARGIN,
+    columns: int = N_PHI,
 ) -> Groove:
     """Sample the groove of start 0 over the wheel angles that touch ``z_range``.
 
@@ -131,16 +138,19 @@ def sample_groove(
         design: The drive.
         offsets: Flank -> offset along the flank normal into the worm material, mm.
         z_range: Axial extent of the worm section, mm.
+        margin: Wheel angle (rad) by which the groove continues beyond the last roller
+            position that touches the section; the groove there lies outside the blank.
+        columns: Grid columns per band.
 
     Returns:
         The banded grids; neighbouring bands share their boundary column exactly.
     """
     env = design.envelope
-    p2_lo, p2_hi = groove_phi2_range(design, z_range)
+    p2_lo, p2_hi = groove_phi2_range(design, z_range, margin)
     lo, hi = p2_lo / env.i21, p2_hi / env.i21
     n_bands = max(1, math.ceil((hi - lo) / BAND_ANGLE - 1e-9))
     edges = np.linspace(lo, hi, n_bands + 1)
-    cols = [np.linspace(edges[k], edges[k + 1], N_PHI) for k in range(n_bands)]
+    cols = [np.linspace(edges[k], edges[k + 1], columns) for k in range(n_bands)]
     # the bottom profiles of all columns in one call: their row alignment is groove-wide,
     # so the columns that neighbouring bands share come out identical
     phi_all = np.concatenate([cols[0]] + [c[1:] for c in cols[1:]])
@@ -152,15 +162,15 @@ def sample_groove(
     phis: list[FloatArray] = []
     bands: list[dict[str, Any]] = []
     for k, phi1 in enumerate(cols):
-        j0 = k * (N_PHI - 1)
-        u = rows[:, j0 : j0 + N_PHI]
+        j0 = k * (columns - 1)
+        u = rows[:, j0 : j0 + columns]
         grids: dict[str, Any] = {}
         for flank in FLANKS:
             pts = env.flank_points(u, phi1[None, :], flank)
             if offsets.get(flank, 0.0):
                 pts = pts + offsets[flank] * env.flank_normals(u, phi1[None, :], flank)
             grids[flank] = pts
-        bottom = bottom_all[:, j0 : j0 + N_PHI].copy()
+        bottom = bottom_all[:, j0 : j0 + columns].copy()
         bottom[0], bottom[-1] = grids["A"][0], grids["B"][0]  # the shared edges, exactly
         grids["bottom"] = bottom
         grids["bottom_rows"] = piece_rows(N_B) if aligned else [0, N_B - 1]

@@ -1,17 +1,18 @@
 """Run independent work in a forked child process, on the second core.
 
 ``rollerworm build`` has two such pieces: the design rules (numpy) can run while this process
-loads OCP, and the files that depend only on the finished solids (the preview and the STEP
-files need nothing of the worm audit, the STL, 3MF or GLB) can be written while this process
-audits the worm and writes the meshes. OCP holds the GIL in every call, so threads cannot
-overlap that work; a forked child inherits the solids (copy on write, no serialisation) and
-sends back only its result (pickled: the design, the stage timings).
+loads OCP, and the work that depends only on the finished B-rep solids (the worm's B-rep
+audit, the preview and the STEP files need nothing of the triangulations, the STL, 3MF or GLB)
+can run while this process meshes the parts and writes the mesh files. OCP holds the GIL in
+every call, so threads cannot overlap that work; a forked child inherits the solids (copy on
+write, no serialisation) and sends back only its result (pickled: the design, the audit's
+figures, the stage timings).
 
 The child must not start OCCT's parallel algorithms (``BRepMesh`` in parallel, parallel
 Booleans): the worker threads of OCCT's thread pool belong to the parent and do not exist in
 the child, whose pool would wait for them forever. Work given to :func:`start` therefore uses
-only serial OCCT calls (the preview tessellates with ``parallel=False``; STEP writing is
-serial) and numpy / matplotlib.
+only serial OCCT calls (the preview tessellates with ``parallel=False``; BRepCheck, the
+integrals, the projections and STEP writing are serial) and numpy / Pillow.
 """
 
 from __future__ import annotations
@@ -118,3 +119,45 @@ def start(work: Callable[[], Any], fork: bool | None = None) -> Forked:
             pipe.write(message)
     finally:
         os._exit(status)
+
+
+@dataclass(frozen=True)
+class TaskQueue:
+    """Task numbers ``0 .. n - 1`` handed out once each, in order, to whichever process asks
+    first: this one or a child forked after :func:`task_queue` (work stealing between two
+    branches of unknown length, e.g. on a loaded machine).
+
+    The numbers are bytes in a pipe whose write end is closed: a one-byte read takes the next
+    one for this process alone (the kernel hands each byte to one reader), an empty pipe reads
+    as its end.
+
+    Attributes:
+        read_fd: The pipe's read end, shared by the processes.
+    """
+
+    read_fd: int
+
+    def claim(self) -> int | None:
+        """The next unclaimed task number, ``None`` when every task has been claimed."""
+        data = os.read(self.read_fd, 1)
+        return data[0] if data else None
+
+    def close(self) -> None:
+        """Close this process's end (each process that holds it, once)."""
+        os.close(self.read_fd)
+
+
+def task_queue(n: int) -> TaskQueue:
+    """A :class:`TaskQueue` of ``n`` tasks (at most 256); fork after making it to share it.
+
+    Raises:
+        ValueError: ``n`` is not in 0 .. 256.
+    """
+    if not 0 <= n <= 256:
+        raise ValueError(f"a task queue holds 0 to 256 tasks, not {n}")
+    read_fd, write_fd = os.pipe()
+    try:
+        os.write(write_fd, bytes(range(n)))  # 256 bytes: within the pipe's buffer
+    finally:
+        os.close(write_fd)
+    return TaskQueue(read_fd)

@@ -19,8 +19,11 @@ Files and their frames (frames in :mod:`rollerworm.cad.model`), all in mm:
   ``roller``, ``pin``).
 * ``preview.png`` and ``report.json``.
 
-All meshes use the ``stl_tolerance`` deflection. The preview and the STEP files are written by
-a forked child process while this one audits the worm and writes the meshes
+All meshes use the ``stl_tolerance`` deflection, and each part is meshed once: the worm's one
+triangulation (:func:`rollerworm.cad.audit.mesh_worm`) is what the audit checks and what the
+STL, 3MF and GLB files hold, the wheel's meshes serve all three formats too (the preview alone
+draws its own coarse meshes). A forked child process audits the worm's B-rep, draws the
+preview and writes the STEP files while this one meshes the parts and writes the mesh files
 (:mod:`rollerworm.parallel.fork`; the design rules run in a child too, while this process loads
 OCP). Every file is written atomically and
 ``report.json`` last, so a folder without it is not a finished build. A file that cannot be
@@ -33,18 +36,19 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from functools import partial
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..export.atomic import OutputError
-from ..export.folder import ensure_writable_dir
+from ..export.folder import ensure_writable_dir, locked_dir
 from ..export.glb import write_glb
 from ..export.json_file import write_json
 from ..export.mesh_part import MeshPart
-from ..export.png import write_png
+from ..export.png import png_of_rgb, write_png
 from ..export.step import write_assembly, write_step_shape
 from ..export.stl import write_stl
 from ..export.threemf import write_3mf
@@ -54,14 +58,19 @@ from ..geometry.summary import describe
 from ..parallel import fork
 from .print_layout import on_plate
 
+if TYPE_CHECKING:  # OCP loads only once the design rules run (write_build)
+    from ..cad.audit import WormMesh
+
 DEFAULT_FORMATS = ("step", "stl", "glb")  # of "step", "stl", "3mf", "glb"
 MESH_FORMATS = {"stl", "3mf", "glb"}
 DEVIATION_POINTS = 150  # random analytic points per flank measured in every build
 
 
 def build_steps(formats) -> list[str]:
-    """Names of the stages :func:`write_build` reports to its progress callback, in order."""
-    return ["design", "worm", "wheel", "checks"] + sorted(formats) + ["preview", "report"]
+    """Names of the stages :func:`write_build` reports to its progress callback, in order
+    (``mesh``: the worm and wheel triangulations, with any mesh format)."""
+    mesh = ["mesh"] if set(formats) & MESH_FORMATS else []
+    return ["design", "worm", "wheel", *mesh, "checks"] + sorted(formats) + ["preview", "report"]
 
 
 def build_files(formats) -> list[str]:
@@ -127,9 +136,10 @@ def write_build(
     try:
         model = build(design, phi1_deg)
         done("worm_and_wheel")
-        return _write(
-            model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
-        )
+        with locked_dir(out, "rollerworm.pipelines.build.write_build"):
+            return _write(
+                model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
+            )
     finally:
         summary.discard()  # reaps the child when the build failed before it was needed
 
@@ -137,8 +147,18 @@ def write_build(
 def _write(
     model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
 ) -> dict:
-    """Every file of :func:`write_build` once the solids exist; returns the report."""
-    design = model.design
+    """Every file of :func:`write_build` once the solids exist; returns the report.
+
+    Two branches on the two cores. This process meshes the worm once on OCCT's thread pool
+    (:func:`~rollerworm.cad.audit.mesh_worm`, 2 s of CPU on the sample), meshes the wheel and
+    writes the STL, 3MF and GLB files from those meshes; a forked child draws the preview
+    (1.0 s) and writes ``assembly.step`` (0.35 s). The work that needs only the B-rep solids and
+    may run in either process, the worm's B-rep audit (1.2 s) and the other two STEP files
+    (0.3 s), is a :class:`~rollerworm.parallel.fork.TaskQueue` both processes take tasks from
+    once their own branch is done, so neither waits for the other while work is left, whatever
+    the machine's load (``timings["parent_tasks"]``: how many of them ran here). The mesh
+    checks are then added to the B-rep audit (:meth:`~rollerworm.cad.audit.WormAudit.with_mesh`).
+    """
     # created only once the solids exist: a design the CAD refuses leaves no folder
     out = ensure_writable_dir(out)
     report_path = out / "report.json"
@@ -147,18 +167,30 @@ def _write(
         progress("wheel")
     names = build_files(formats)
     try:
-        # the preview and the STEP files need only the solids: a child writes them meanwhile
-        side = fork.start(partial(_write_preview_and_step, out, model, formats))
+        tasks = _shared_tasks(out, model, phi1_deg, formats)
+        queue = fork.task_queue(len(tasks))
         try:
-            audit, figures = _checks(design, model, phi1_deg, stl_tolerance, formats)
-            done("checks")
-            _write_meshes(out, model, audit, stl_tolerance, formats, figures, done)
+            side = fork.start(partial(_side_branch, out, model, queue, tasks, formats))
+            try:
+                mesh_figures = _write_meshes(out, model, stl_tolerance, formats, done)
+                _release_freed_memory()
+                results, seconds = _run_claimed(queue, tasks)
+            finally:
+                side_results, side_seconds = side.join()
         finally:
-            side_timings = side.join()
-        for name, seconds in side_timings.items():  # the child's stages, as they ran there
-            timings[f"{name}_s"] = seconds
-            if progress:
-                progress(name)
+            queue.close()
+        timings["parent_tasks"] = int(seconds["claimed"])  # of len(tasks); the child ran the rest
+        results.update(side_results)
+        for name in ("checks", "preview", "step"):  # wherever they ran
+            if name in seconds or name in side_seconds:
+                timings[f"{name}_s"] = round(seconds.get(name, 0) + side_seconds.get(name, 0), 3)
+                if progress:
+                    progress(name)
+        audit, figures = results["checks"]
+        if mesh_figures.mesh is not None:
+            audit = audit.with_mesh(mesh_figures.mesh)
+        figures["worm_audit"] = audit.figures()
+        figures.update(mesh_figures.figures)
         timings["total_s"] = round(time.perf_counter() - t0, 3)
         report = {**summary.join(), **figures, "files": names, "timings": timings}
         write_json(report_path, report)
@@ -171,16 +203,63 @@ def _write(
     return report
 
 
-def _checks(design, model, phi1_deg: float, stl_tolerance: float, formats):
-    """The worm audit and the solids' figures of ``report.json``: ``(audit, figures)``."""
+def _release_freed_memory() -> None:
+    """Hand the heap memory freed since the meshing back to the system (glibc ``malloc_trim``;
+    nothing elsewhere).
+
+    BRepMesh's threads leave tens of MiB freed but held in their malloc arenas; the B-rep audit
+    after it then grew this process 16 MiB above its peak while meshing (448 against 432 MiB on
+    the sample). Trimmed first, the audit fits under that peak.
+    """
+    import ctypes
+
+    try:
+        trim = ctypes.CDLL(None).malloc_trim  # the C library this process runs on
+    except (OSError, AttributeError):  # not glibc: nothing to do
+        return
+    trim(0)
+
+
+def _shared_tasks(out: Path, model, phi1_deg: float, formats) -> list[tuple[str, Callable]]:
+    """The work either process of :func:`_write` may run, as ``(stage name, work)``, longest
+    first: the B-rep audit (its result: :func:`_brep_figures`) and, with ``"step"`` in
+    ``formats``, the worm's and the wheel's STEP files. Serial OCCT calls only (the child may
+    run any of them). ``assembly.step`` is the child's alone (:func:`_side_branch`): written
+    here, after the meshes, it raised this process's peak memory by 18 MiB."""
+    tasks: list[tuple[str, Callable]] = [
+        ("checks", partial(_brep_figures, model.design, model, phi1_deg))
+    ]
+    if "step" in formats:
+        tasks += [
+            ("step", partial(write_step_shape, out / "worm.step", model.worm_solid.shape, "worm")),
+            ("step", partial(write_assembly, out / "wheel.step", model.wheel_tree)),
+        ]
+    return tasks
+
+
+def _run_claimed(queue: fork.TaskQueue, tasks) -> tuple[dict, dict[str, float]]:
+    """Run the tasks this process claims from ``queue`` until none is left: ``(results,
+    seconds)`` by stage name (seconds summed over a stage's tasks; ``seconds["claimed"]``:
+    how many tasks ran here)."""
+    results: dict[str, Any] = {}
+    seconds = {"claimed": 0.0}
+    while (k := queue.claim()) is not None:
+        name, work = tasks[k]
+        start = time.perf_counter()
+        results[name] = work()
+        seconds[name] = seconds.get(name, 0.0) + time.perf_counter() - start
+        seconds["claimed"] += 1
+    return results, seconds
+
+
+def _brep_figures(design, model, phi1_deg: float):
+    """The worm's B-rep audit and the solids' figures of ``report.json``: ``(audit, figures)``;
+    the audit without its mesh checks (serial OCCT calls only: it runs in the child)."""
     from ..cad import surfaces as sf
     from ..cad.audit import audit_worm
 
-    worm, parts = model.worm_solid.shape, model.wheel_parts
-    meshes = bool(set(formats) & MESH_FORMATS)
-    audit = audit_worm(
-        design, worm, flank_points=DEVIATION_POINTS, stl_tolerance=stl_tolerance if meshes else None
-    )
+    parts = model.wheel_parts
+    audit = audit_worm(design, model.worm_solid.shape, flank_points=DEVIATION_POINTS)
     return audit, {
         "worm_volume_mm3": audit.volume_mm3,
         "worm_face_count": audit.face_count,
@@ -188,6 +267,7 @@ def _checks(design, model, phi1_deg: float, stl_tolerance: float, formats):
         "worm_max_tolerance_mm": audit.max_tolerance_mm,
         "groove_bottom_min_radius_mm": model.worm_solid.bottom_min_radius,
         "split_neck_radius_mm": model.worm_solid.neck_radius,
+        "worm_construction": model.worm_solid.construction,
         "max_flank_deviation_mm": audit.max_flank_deviation_mm,
         "max_flank_deviation_points": audit.flank_points,
         "wheel_disk_volume_mm3": sf.volume(parts.disk),
@@ -197,46 +277,63 @@ def _checks(design, model, phi1_deg: float, stl_tolerance: float, formats):
         "wheel_solid_count": len(parts.named()),
         "assembly_phi1_deg": phi1_deg,
         "assembly_phi2_deg": math.degrees(design.hand * design.i21 * math.radians(phi1_deg)),
-        "worm_audit": audit.figures(),
     }
 
 
-def _write_preview_and_step(out: Path, model, formats) -> dict[str, float]:
-    """Write ``preview.png`` and, with ``"step"`` in ``formats``, the STEP files; returns the
-    seconds of each stage (``preview``, ``step``).
+def _side_branch(out: Path, model, queue: fork.TaskQueue, tasks, formats) -> tuple[dict, dict]:
+    """The child's branch of :func:`_write`: ``preview.png`` and, with ``"step"`` in
+    ``formats``, ``assembly.step``, then the tasks it claims from ``queue``; returns
+    :func:`_run_claimed`'s ``(results, seconds)`` with the seconds of its own work.
 
     Runs in the child of :func:`rollerworm.parallel.fork.start`: serial OCCT calls only.
     """
-    from ..figures.canvas import png_bytes
-    from ..figures.preview import DPI, preview_figure
+    from ..figures.preview import preview_image
 
-    start, seconds = time.perf_counter(), {}
-    write_png(out / "preview.png", png_bytes(preview_figure(model, parallel=False), dpi=DPI))
-    seconds["preview"] = round(time.perf_counter() - start, 3)
+    start = time.perf_counter()
+    write_png(out / "preview.png", png_of_rgb(preview_image(model, parallel=False)))
+    preview = time.perf_counter() - start
     if "step" in formats:
-        start = time.perf_counter()
-        write_step_shape(out / "worm.step", model.worm_solid.shape, "worm")
-        write_assembly(out / "wheel.step", model.wheel_tree)
         write_assembly(out / "assembly.step", model.assembly_tree)
-        seconds["step"] = round(time.perf_counter() - start, 3)
-    return seconds
+    step = time.perf_counter() - start - preview
+    results, seconds = _run_claimed(queue, tasks)
+    seconds["preview"] = preview
+    if "step" in formats:
+        seconds["step"] = seconds.get("step", 0.0) + step
+    return results, seconds
+
+
+@dataclass(frozen=True)
+class MeshFigures:
+    """What :func:`_write_meshes` made besides the files.
+
+    Attributes:
+        mesh: The worm's one triangulation (``None`` when no mesh format was asked for).
+        figures: The STL figures of ``report.json`` (``worm_stl_triangles`` ..).
+    """
+
+    mesh: WormMesh | None
+    figures: dict
 
 
 def _write_meshes(
-    out: Path, model, audit, tolerance: float, formats, figures: dict, done: Callable[[str], None]
-) -> None:
-    """Write the STL, 3MF and GLB files of ``formats`` (see :func:`build_files`); the STL
-    figures go into ``figures``."""
+    out: Path, model, tolerance: float, formats, done: Callable[[str], None]
+) -> MeshFigures:
+    """Mesh the worm once and the wheel once at ``tolerance`` (mm) and write the STL, 3MF and
+    GLB files of ``formats`` (see :func:`build_files`) from those meshes."""
     if not set(formats) & MESH_FORMATS:
-        return
+        return MeshFigures(None, {})
+    from ..cad.audit import mesh_worm
     from ..cad.wheel import wheel_meshes as meshes_of
 
     parts = model.wheel_parts
-    worm_mesh = mesh_part("worm", *audit.triangulation)
+    figures: dict[str, Any] = {}
+    worm = mesh_worm(model.worm_solid.shape, tolerance)
+    worm_mesh = mesh_part("worm", worm.vertices, worm.triangles)
     wheel_meshes = [mesh_part(*m) for m in meshes_of(parts, tolerance)]
+    done("mesh")
     if "stl" in formats:
-        figures["worm_stl_triangles"] = audit.stl_triangles
-        figures["worm_stl_volume_mm3"] = audit.stl_volume_mm3
+        figures["worm_stl_triangles"] = int(len(worm.triangles))
+        figures["worm_stl_volume_mm3"] = worm.volume_mm3
         # each printable part once, on the build plate (rules: rollerworm.pipelines.print_layout)
         disk, roller, pin = wheel_meshes[0], wheel_meshes[1], wheel_meshes[1 + len(parts.rollers)]
         for name, mesh in (
@@ -265,6 +362,7 @@ def _write_meshes(
     if "glb" in formats:
         write_glb(out / "assembly.glb", placed, root="drive")
         done("glb")
+    return MeshFigures(worm, figures)
 
 
 def mesh_part(name: str, vertices: np.ndarray, triangles: np.ndarray) -> MeshPart:

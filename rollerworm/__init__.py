@@ -35,7 +35,7 @@ from .contact.errors import AssemblyErrors
 from .contact.tca import TcaResult, tca
 from .geometry.design import Design
 from .geometry.envelope import Envelope
-from .geometry.errors import ArgumentError, DesignError, RollerwormError
+from .geometry.errors import ArgumentError, DesignError, InternalError, RollerwormError
 from .geometry.params import DriveParams, load_params, params_from_mapping
 from .geometry.rules import resolve
 from .geometry.summary import describe
@@ -57,6 +57,7 @@ __all__ = [
     "DesignError",
     "DriveParams",
     "Envelope",
+    "InternalError",
     "LoadResult",
     "RollerwormError",
     "TcaResult",

@@ -43,9 +43,9 @@ THIRD_PARTY = {
     "machining": {"numpy"},
     "cad": {"numpy", "OCP", "cadquery", "build123d"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
-    "export": {"numpy"},
+    "export": {"numpy", "PIL"},
     "exploration": {"numpy", "optuna", "dask", "distributed", "tqdm"},
-    "figures": {"numpy", "matplotlib", "mpl_toolkits"},
+    "figures": {"numpy", "matplotlib", "mpl_toolkits", "PIL"},
     "pipelines": {"numpy", "tqdm"},
     "cli": {"numpy", "tqdm"},
 }

@@ -94,16 +94,15 @@ def test_sample_preview_shows_the_rollers_in_mesh_and_names_the_design(tmp_path)
     from cad_samples import built
     from matplotlib.image import imread
 
-    from rollerworm.export.png import write_png
+    from rollerworm.export.png import png_of_rgb, write_png
     from rollerworm.figures import preview
-    from rollerworm.figures.canvas import png_bytes
 
     design, model = built("paper-a75-z20")
-    fig = preview.preview_figure(model)
-    title = fig.get_suptitle()
+    _, _, items = preview.layout(design, model.phi1)
+    title = items[0].text
     for text in ("a = 75 mm", "Z1/Z2 = 1/20", "R = 7 mm", "right-hand", "single layout"):
         assert text in title
-    write_png(tmp_path / "preview.png", png_bytes(fig, dpi=preview.DPI))
+    write_png(tmp_path / "preview.png", png_of_rgb(preview.preview_image(model)))
     image = imread(tmp_path / "preview.png")[..., :3]
     w1, w2 = preview.PANEL_INCHES["whole"][0], preview.PANEL_INCHES["mesh"][0]
     close_up = image[:, round(image.shape[1] * w1 / (w1 + w2)) :]

@@ -13,7 +13,8 @@ either layout, a design either
 Each design runs in its own process with a timeout, so a hang fails the test instead of
 stalling it. ``pytest -m fuzz`` draws ``ROLLERWORM_FUZZ_EXAMPLES`` (10) designs with a fixed
 seed (``derandomize``) plus two explicit ones; ``pytest -m proof`` runs the first 20 designs
-of ``scripts/fuzz_designs.py --count 300``, the long run with a summary.
+of ``scripts/fuzz_designs.py`` (seed 2026), the long run with a summary; the script's own
+behaviour (deterministic cases, the resumable journal, the tally) is ``test_fuzz_script.py``.
 """
 
 from __future__ import annotations
@@ -113,22 +114,6 @@ def test_a_case_over_its_time_limit_counts_as_hung():
     # a fresh interpreter cannot even import the package in 0.2 s
     r = fuzz.run_in_subprocess(PAPER, timeout=0.2)
     assert r["status"] == "hung" and r["values"] == PAPER
-
-
-def test_summary_groups_refusals_by_reason_without_numbers():
-    results = [
-        dict(status="refused", stage="design", values={}, reason="roller_radius 9 mm collide"),
-        dict(status="refused", stage="design", values={}, reason="roller_radius 11.5 mm collide"),
-        dict(status="built", values={}),
-        dict(status="hung", values={}),
-    ]
-    s = fuzz.summarize(results)
-    assert (s["count"], s["built"], s["refused"], s["failed"], s["hung"]) == (4, 1, 2, 0, 1)
-    first = dict(values={}, reason="roller_radius 9 mm collide")
-    assert s["refusal_kinds"] == [
-        dict(kind="design: roller_radius # mm collide", count=2, example=first)
-    ]
-    assert [f["status"] for f in s["failures"]] == ["hung"]
 
 
 @pytest.mark.proof
