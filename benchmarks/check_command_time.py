@@ -8,12 +8,18 @@ runs interleaved with the new one, on the same file, and the ratio new / old is 
 ``benchmarks/check_time.py`` times the check in-process, with its figures.
 
     /work/venv/bin/python benchmarks/check_command_time.py [CONFIG] [--runs N] [--steps N]
-        [--baseline PYTHON]
+        [--baseline PYTHON] [--old-tree DIR] [--new-tree DIR] [--error NAME=VALUE ...]
+
+``--old-tree DIR`` / ``--new-tree DIR`` put a copy of the repository first on ``PYTHONPATH``
+for the old / new runs (``--old-tree`` alone: the old code with this interpreter); every run's
+peak RSS (``/usr/bin/time``, the largest process) is printed with its time when that exists.
+``--error`` passes assembly errors to the check.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import subprocess
 import sys
@@ -36,13 +42,19 @@ def main() -> int:
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--steps", type=int, default=360)
     parser.add_argument("--baseline", metavar="PYTHON", default=None)
+    parser.add_argument("--old-tree", metavar="DIR", default=None)
+    parser.add_argument("--new-tree", metavar="DIR", default=None)
+    parser.add_argument("--error", action="append", default=[], metavar="NAME=VALUE")
     args = parser.parse_args()
     codes = (
         {"new": sys.executable}
-        if args.baseline is None
-        else {"old": args.baseline, "new": sys.executable}
+        if args.baseline is None and args.old_tree is None
+        else {"old": args.baseline or sys.executable, "new": sys.executable}
     )
-    times = {k: [] for k in codes}
+    trees = {"old": args.old_tree, "new": args.new_tree}
+    timer = Path("/usr/bin/time")
+    times: dict[str, list[float]] = {k: [] for k in codes}
+    rss: dict[str, list[float]] = {k: [] for k in codes}
     with tempfile.TemporaryDirectory() as tmp:
         # run in tmp: from the repository, ``-m`` would import its rollerworm/ folder
         subprocess.run(
@@ -71,17 +83,31 @@ def main() -> int:
             "--steps",
             str(args.steps),
             "--quiet",
+            *(f"--error={e}" for e in args.error),
         ]
         for k in range(args.runs):
             for label, python in codes.items():
+                env = dict(os.environ)
+                if trees[label]:
+                    env["PYTHONPATH"] = str(Path(trees[label]).resolve())
+                peak = Path(tmp) / "rss"
+                wrap = [str(timer), "-f", "%M", "-o", str(peak)] if timer.exists() else []
                 start = time.perf_counter()
-                code = subprocess.run([python, *cmd], cwd=tmp).returncode
+                code = subprocess.run([*wrap, python, *cmd], cwd=tmp, env=env).returncode
                 times[label].append(time.perf_counter() - start)
-                print(f"run {k + 1} {label}: {times[label][-1]:.2f} s (exit {code})", flush=True)
+                mib = ""
+                if wrap:
+                    rss[label].append(int(peak.read_text().split()[-1]) / 1024)
+                    mib = f", peak RSS {rss[label][-1]:.1f} MiB"
+                print(
+                    f"run {k + 1} {label}: {times[label][-1]:.2f} s (exit {code}{mib})", flush=True
+                )
     medians = {label: statistics.median(t) for label, t in times.items()}
     print(f"\nrollerworm check --steps {args.steps}, whole process, median of {args.runs}:")
     for label, m in medians.items():
         print(f"  {label}: {m:.2f} s (runs {', '.join(f'{t:.2f}' for t in times[label])})")
+        if rss[label]:
+            print(f"  {label} peak RSS: median {statistics.median(rss[label]):.1f} MiB")
     if "old" in medians:
         print(f"  ratio new / old: {medians['new'] / medians['old']:.2f}")
     met = medians["new"] <= TARGET_S

@@ -15,6 +15,10 @@ The interfering case (unless ``--failing-radius 0``): the worm built with ``roll
 the same run, interleaved with the passing worm; prints its median, its figures, the ratio
 failing / passing of the medians (the target is 1: an interfering worm is checked as fast as a
 passing one) and, with ``--baseline``, that its figures equal the boolean-only method's.
+
+A STEP worm is also read all fine and zoned (:mod:`rollerworm.checker.mesh_zones`, issue 24):
+both read + mesh times, triangle counts, and whether the all-fine mesh's check has the same
+figures as the zoned check's.
 """
 
 from __future__ import annotations
@@ -88,6 +92,8 @@ def main(argv=None) -> int:
         )
         _figures(bad)
         print(f"ratio interfering / passing (medians, same run): {bad_med / med:.2f} (target 1)")
+    if str(worm).lower().endswith((".step", ".stp")):
+        _zones(design, worm, result, args)
     one = _one_boolean(design, worm, args.tolerance)
     print(
         f"baseline: one step's boolean of the old method (sector wedges ^ tested parts) "
@@ -133,6 +139,30 @@ def _timed(design, worm, args):
     t0 = time.perf_counter()
     result = check(design, worm, steps=args.steps, tolerance=args.tolerance)
     return result, time.perf_counter() - t0
+
+
+def _zones(design, worm, result, args) -> None:
+    """The worm read all fine against zoned (:mod:`rollerworm.checker.mesh_zones`, what the
+    check does): median read + mesh time of ``--repeat`` runs each, interleaved, triangle
+    counts, and the check of the all-fine mesh against ``result`` (the zoned one's)."""
+    from rollerworm.checker.mesh_zones import MeshZones
+    from rollerworm.checker.worm_mesh import load_worm
+
+    zones = MeshZones.of(design, None, args.tolerance)
+    times: dict[str, list[float]] = {"all fine": [], "zoned": []}
+    meshes = {}
+    for _ in range(args.repeat):
+        for label, z in (("all fine", None), ("zoned", zones)):
+            t0 = time.perf_counter()
+            meshes[label] = load_worm(worm, args.tolerance, z)
+            times[label].append(time.perf_counter() - t0)
+    for label, t in times.items():
+        print(
+            f"worm read + mesh, {label}: median {statistics.median(t):.2f} s, "
+            f"{len(meshes[label].faces)} triangles"
+        )
+    fine = check(design, meshes["all fine"], steps=args.steps, tolerance=args.tolerance)
+    print(f"all-fine mesh: same figures as the zoned check: {_same(result, fine)}")
 
 
 def _figures(result) -> None:

@@ -58,6 +58,7 @@ from ..geometry.wheel import WheelLayout, roller_number
 from .clearance import CandidateVertices, step_clearance
 from .defaults import DEFAULT_STEPS, DEFAULT_TOLERANCE, check_arguments
 from .interference import OVERLAP_EPS_MM3, WormWedges, placed_parts, step_volumes
+from .mesh_zones import MeshZones, assembly_reach, checked_wheel
 from .prefilter import MARGIN, WormTriangles, flag_disk, flag_rollers
 from .prism_volume import Prism, part_volumes
 from .wheel_solids import PART_KINDS, roller_affine, shrunk_bounds, shrunk_solids
@@ -416,17 +417,24 @@ def check(
     """
     two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes) == 2
     design = as_design(params_or_design)
-    mesh: WormMesh = worm_mesh(worm, design, tolerance)
+    from ..contact.errors import errors_from_mapping
+
+    errors = errors_from_mapping(errors)
+    # a B-rep worm: the faces no part can reach meshed coarsely (same figures, mesh_zones)
+    zones = MeshZones.of(design, errors, tolerance)
+    mesh: WormMesh = worm_mesh(worm, design, tolerance, zones)
+    if mesh.coarse_below > zones.limit:
+        raise ValueError(
+            f"the worm mesh is coarse below radius {mesh.coarse_below:.4f} mm, where this "
+            f"check reaches from {zones.radius:.4f} mm: mesh it for these assembly errors"
+        )
     limit = (
         default_max_backlash_arcsec(design, tolerance)
         if max_backlash_arcsec is None
         else float(max_backlash_arcsec)
     )
-    from ..contact.errors import errors_from_mapping
-
-    errors = errors_from_mapping(errors)
-    wheel = replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
-    setup = _Worm.of(mesh, wheel, tolerance, prefilter, _reach(errors, wheel))
+    wheel = checked_wheel(design, errors)
+    setup = _Worm.of(mesh, wheel, tolerance, prefilter, assembly_reach(errors, wheel))
     result = _cycle(
         design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors, two
     )
@@ -449,22 +457,6 @@ def check(
                 ),
             )
     return result
-
-
-def _reach(errors, wheel: WheelLayout) -> float:
-    """Bound (mm) on how much closer to the worm axis ``errors`` bring any wheel point.
-
-    Nominally a wheel point at roller coordinate ``u`` lies at ``y_n = u``: the centre-distance
-    shift moves it by at most ``|da|``, a wheel moving in by ``-w``, the tilt by at most
-    ``|gamma|`` times its distance from the ``x_n`` axis (at most ``hypot(back, outer)``).
-    """
-    from ..contact.placement import ARCMIN
-
-    return (
-        abs(errors.centre_distance)
-        + max(0.0, -errors.wheel_axial)
-        + abs(errors.shaft_angle) * ARCMIN * math.hypot(wheel.back, wheel.outer_radius)
-    )
 
 
 def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float) -> dict:

@@ -25,7 +25,10 @@ if TYPE_CHECKING:
 
 
 def design_and_worm(
-    params: DriveParams, worm_file: str | Path | None, tolerance: float
+    params: DriveParams,
+    worm_file: str | Path | None,
+    tolerance: float,
+    errors: AssemblyErrors | None = None,
 ) -> tuple[DriveParams | Design, WormMesh | None]:
     """The design and the worm mesh of a check.
 
@@ -34,6 +37,8 @@ def design_and_worm(
         worm_file: A worm solid (.step/.stp or .stl), or ``None`` to build it from the design
             (the check then resolves the design itself).
         tolerance: Tessellation tolerance of the worm file, mm.
+        errors: The assembly errors of the check: the worm's faces no part can reach with
+            them are meshed coarsely (:mod:`rollerworm.checker.mesh_zones`).
 
     Returns:
         ``(design, mesh)``; ``(params, None)`` without a worm file.
@@ -43,11 +48,15 @@ def design_and_worm(
     """
     if worm_file is None:
         return params, None
+    from ..checker.mesh_zones import MeshZones
     from ..checker.worm_mesh import worm_mesh
 
     job = fork.start(partial(resolve, params))
     try:
-        mesh = worm_mesh(worm_file, None, tolerance)
+        # the zones need the design only once the file is read, before it is meshed
+        mesh = worm_mesh(
+            worm_file, None, tolerance, lambda: MeshZones.of(job.join(), errors, tolerance)
+        )
     except DesignError:
         job.join()  # the design's own error, if it has one, comes first
         raise
@@ -78,7 +87,7 @@ def run_check(
     from ..checker.defaults import check_arguments
 
     check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
-    design, worm = design_and_worm(params, worm_file, tolerance)
+    design, worm = design_and_worm(params, worm_file, tolerance, errors)
     return check(
         design,
         worm=worm,
