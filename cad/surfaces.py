@@ -19,6 +19,7 @@ from OCP.BRepBuilderAPI import (
     BRepBuilderAPI_Sewing,
     BRepBuilderAPI_Transform,
 )
+from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepGProp import BRepGProp
 from OCP.BRepLib import BRepLib
 from OCP.BRepPrimAPI import (
@@ -169,7 +170,12 @@ def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
     if not op.IsDone():
         raise InternalError(f"the Boolean {kind} failed in OCCT")
     if kind == "fuse":
+        whole = op.Shape()
         op.SimplifyResult()
+        if not BRepCheck_Analyzer(op.Shape()).IsValid():
+            # merging the faces of one surface broke a valid fuse (the 1,000-design run's
+            # case 86: a = 112.973, Z1 = 2, Z2 = 55, R = 2.134, split): keep it unmerged
+            return whole
     return op.Shape()
 
 

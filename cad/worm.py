@@ -178,8 +178,8 @@ def build_worm(design: Design) -> WormSolid:
     """Build the worm solid of a design.
 
     The Boolean cut is tried with the groove sampled as in ``SAMPLINGS``, in order, until it
-    gives one valid solid: OCCT's cut of some short worms came out empty or invalid with the
-    first sampling and whole with another (a = 150, Z2 = 120, R = 3.5, worm length 15.0 to
+    gives one valid solid (BRepCheck): OCCT's cut of some short worms came out empty or invalid
+    with the first sampling and whole with another (a = 150, Z2 = 120, R = 3.5, worm length 15.0 to
     16.0 mm). ``construction`` names the sampling used and the failures before it.
 
     Args:
@@ -196,13 +196,13 @@ def build_worm(design: Design) -> WormSolid:
     from .audit import is_valid
 
     failed: list[str] = []
-    for k, sampling in enumerate(SAMPLINGS):
+    for sampling in SAMPLINGS:
         try:
             worm = _cut_worm(design, sampling)
         except InternalError as exc:
             failed.append(f"{sampling.describe()}: {exc}")
             continue
-        if k and not is_valid(worm.shape):  # the first attempt is audited by the caller
+        if not is_valid(worm.shape):  # BRepCheck: 0.05 s on the sample worm
             failed.append(f"{sampling.describe()}: the solid is not valid (BRepCheck)")
             continue
         how = f"Boolean cut of the blank by the groove ({sampling.describe()})"

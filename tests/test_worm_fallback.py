@@ -60,3 +60,29 @@ def test_every_sampling_is_distinct_and_the_default_comes_first():
     assert first == cad_worm.GrooveSampling()
     assert len(set(cad_worm.SAMPLINGS)) == len(cad_worm.SAMPLINGS)
     assert all(dataclasses.is_dataclass(s) for s in cad_worm.SAMPLINGS)
+
+
+@pytest.mark.proof
+def test_a_split_worm_whose_merged_fuse_was_invalid_builds_valid():
+    # case 86 of the 1,000-design run (seed 2026): the sections and their unmerged fuse with
+    # the neck are valid, UnifySameDomain's merge of the fuse was not (BRepCheck)
+    from rollerworm.cad.audit import is_valid
+    from rollerworm.geometry.params import params_from_mapping
+
+    design = resolve(
+        params_from_mapping(
+            {
+                "centre_distance": 112.973,
+                "worm_starts": 2,
+                "roller_count": 55,
+                "roller_radius": 2.134,
+                "throat_coefficient": 0.4953,
+                "hand": "right",
+                "layout": "split",
+            }
+        )
+    )
+    worm = cad_worm.build_worm(design)
+    assert is_valid(worm.shape)
+    assert worm.construction.endswith("(groove continued 0.5 deg, 25 columns)")
+    assert audit_worm(design, worm.shape).passed
