@@ -6,6 +6,7 @@ import errno
 import math
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import xml.etree.ElementTree as ET
@@ -138,7 +139,9 @@ def test_complete_step_file_passes_the_trailer_check(tmp_path, monkeypatch):
     reason="mounting a tmpfs needs root (CI runs as root)",
 )
 def test_build_on_a_real_full_filesystem(tmp_path, capsys):
-    """A 2 MB tmpfs as ``--out``: the first STEP file (3.2 MB) does not fit."""
+    """A 2 MB tmpfs as ``--out``: no STEP file (3.2-3.7 MB) fits; whichever of the two
+    processes writes one first reports it (the audit and the STEP files go to whichever is
+    free, ``parallel/fork.TaskQueue``)."""
     mnt = tmp_path / "tiny"
     mnt.mkdir()
     if subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(mnt)]).returncode:
@@ -146,7 +149,7 @@ def test_build_on_a_real_full_filesystem(tmp_path, capsys):
     try:
         assert main(["build", SAMPLE, "--out", str(mnt / "out"), "--quiet"]) == 1
         err = capsys.readouterr().err.strip().splitlines()
-        assert len(err) == 1 and "worm.step" in err[0], err
+        assert len(err) == 1 and re.search(r"/(worm|wheel|assembly)\.step: ", err[0]), err
         assert list((mnt / "out").iterdir()) == []
     finally:
         subprocess.run(["umount", str(mnt)], check=True)
