@@ -18,7 +18,8 @@ and moves flank B by ``flank_relief`` along its normal into the worm material, s
 opposite; the sections are joined by a neck below the groove bottom. A bore feature
 (:mod:`rollerworm.geometry.mounting`: keyway, double-D flat, set screw hole) is cut with its
 bore from the blank turned solid, in one more Boolean cut after the grooves (fresh arguments);
-a plain bore is turned with the blank.
+a plain bore is turned with the blank. A cut that does not give one valid solid is redone
+with the next groove sampling of :data:`SAMPLINGS` (``docs/model.md`` section 15).
 """
 
 from __future__ import annotations
