@@ -19,7 +19,6 @@ from OCP.BOPAlgo import BOPAlgo_CheckerSI
 from OCP.BRep import BRep_Tool
 from OCP.BRepBndLib import BRepBndLib
 from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
-from OCP.BRepCheck import BRepCheck_Analyzer
 from OCP.BRepExtrema import BRepExtrema_DistShapeShape
 from OCP.BRepTools import BRepTools
 from OCP.BRepTopAdaptor import BRepTopAdaptor_FClass2d
@@ -35,11 +34,6 @@ from ..geometry.triangles import float32_welded, mesh_volume, open_edge_count
 from . import step_io
 from . import surfaces as sf
 from .tessellation import tessellate
-
-
-def is_valid(shape) -> bool:
-    """BRepCheck_Analyzer verdict."""
-    return bool(BRepCheck_Analyzer(shape).IsValid())
 
 
 def self_intersects(shape) -> bool:
@@ -315,7 +309,7 @@ def audit_worm(
     """
     failures = []
     solids = len(sf.subshapes(shape, TopAbs_SOLID))
-    valid = is_valid(shape)
+    valid = sf.is_valid(shape)
     if solids != 1:
         failures.append(f"{solids} solids instead of one")
     if not valid:

@@ -172,7 +172,7 @@ def boolean(kind: str, arguments, tools) -> TopoDS_Shape:
     if kind == "fuse":
         whole = op.Shape()
         op.SimplifyResult()
-        if not BRepCheck_Analyzer(op.Shape()).IsValid():
+        if not is_valid(op.Shape()):
             # merging the faces of one surface broke a valid fuse (the 1,000-design run's
             # case 86: a = 112.973, Z1 = 2, Z2 = 55, R = 2.134, split): keep it unmerged
             return whole
@@ -230,6 +230,11 @@ def area(shape) -> float:
     props = GProp_GProps()
     BRepGProp.SurfaceProperties_s(shape, props, AREA_REL_EPS)
     return props.Mass()
+
+
+def is_valid(shape) -> bool:
+    """BRepCheck_Analyzer's verdict on a shape."""
+    return bool(BRepCheck_Analyzer(shape).IsValid())
 
 
 def max_tolerance(shape) -> float:

@@ -99,9 +99,7 @@ def _section(design: Design, z_range, offsets, sampling: GrooveSampling):
     # a B-spline / B-spline intersection that finds nothing: 2 starts 6x slower than 1
     cut = sf.boolean("cut", [blank], [sf.compound(grooves)])
     if design.z1 > 1:
-        from .audit import is_valid
-
-        if not is_valid(cut):
+        if not sf.is_valid(cut):
             # seen once in 300 random designs (a = 131.2, Z1 = 3, R = 9.77, k1 = 0.153): the
             # compound cut came out invalid (77 faces, open seams) where one tool per start
             # gives the valid 59-face worm; that slow cut (9x) is the fallback
@@ -194,8 +192,6 @@ def build_worm(design: Design) -> WormSolid:
             a split worm.
         InternalError: No sampling gave one valid solid.
     """
-    from .audit import is_valid
-
     failed: list[str] = []
     for sampling in SAMPLINGS:
         try:
@@ -203,7 +199,7 @@ def build_worm(design: Design) -> WormSolid:
         except InternalError as exc:
             failed.append(f"{sampling.describe()}: {exc}")
             continue
-        if not is_valid(worm.shape):  # BRepCheck: 0.05 s on the sample worm
+        if not sf.is_valid(worm.shape):  # BRepCheck: 0.05 s on the sample worm
             failed.append(f"{sampling.describe()}: the solid is not valid (BRepCheck)")
             continue
         how = f"Boolean cut of the blank by the groove ({sampling.describe()})"

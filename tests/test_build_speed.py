@@ -295,7 +295,8 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
 def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     """The design of the 300-design run (seed 2026, case seed 2061) whose compound cut comes out
     invalid: the worm is the valid one-tool-per-start cut, one solid, on eq. (22)."""
-    from rollerworm.cad.audit import audit_worm, is_valid
+    from rollerworm.cad.audit import audit_worm
+    from rollerworm.cad.surfaces import is_valid
     from rollerworm.cad.worm import build_worm
     from rollerworm.geometry.params import params_from_mapping
     from rollerworm.geometry.rules import resolve

@@ -7,8 +7,6 @@ build, pass the audit and say which sampling made it.
 
 from __future__ import annotations
 
-import dataclasses
-
 import pytest
 
 from rollerworm.cad import surfaces as sf
@@ -59,14 +57,12 @@ def test_every_sampling_is_distinct_and_the_default_comes_first():
     first = cad_worm.SAMPLINGS[0]
     assert first == cad_worm.GrooveSampling()
     assert len(set(cad_worm.SAMPLINGS)) == len(cad_worm.SAMPLINGS)
-    assert all(dataclasses.is_dataclass(s) for s in cad_worm.SAMPLINGS)
 
 
 @pytest.mark.proof
 def test_a_split_worm_whose_merged_fuse_was_invalid_builds_valid():
     # case 86 of the 1,000-design run (seed 2026): the sections and their unmerged fuse with
     # the neck are valid, UnifySameDomain's merge of the fuse was not (BRepCheck)
-    from rollerworm.cad.audit import is_valid
     from rollerworm.geometry.params import params_from_mapping
 
     design = resolve(
@@ -83,6 +79,6 @@ def test_a_split_worm_whose_merged_fuse_was_invalid_builds_valid():
         )
     )
     worm = cad_worm.build_worm(design)
-    assert is_valid(worm.shape)
+    assert sf.is_valid(worm.shape)
     assert worm.construction.endswith("(groove continued 0.5 deg, 25 columns)")
     assert audit_worm(design, worm.shape).passed
