@@ -82,7 +82,7 @@ def ruled_grid(lower: np.ndarray, upper: np.ndarray, n: int = 5) -> np.ndarray:
     return (1 - s) * lower[None] + s * upper[None]
 
 
-def sew_solid(faces, tol: float = SEW_TOLERANCE):
+def sew_solid(faces, tol: float = SEW_TOLERANCE, what: str = "the groove"):
     """Sew faces into one closed shell and make an outward-oriented solid of it.
 
     Raises:
@@ -94,12 +94,12 @@ def sew_solid(faces, tol: float = SEW_TOLERANCE):
     sew.Perform()
     if sew.NbFreeEdges() or sew.NbMultipleEdges():
         raise InternalError(
-            f"sewing the groove left {sew.NbFreeEdges()} free and "
+            f"sewing {what} left {sew.NbFreeEdges()} free and "
             f"{sew.NbMultipleEdges()} multiple edges"
         )
     shells = subshapes(sew.SewedShape(), TopAbs_SHELL)
     if len(shells) != 1:
-        raise InternalError(f"sewing the groove gave {len(shells)} shells, expected 1")
+        raise InternalError(f"sewing {what} gave {len(shells)} shells, expected 1")
     solid = BRepBuilderAPI_MakeSolid(TopoDS.Shell_s(shells[0])).Solid()
     BRepLib.OrientClosedSolid_s(solid)
     return solid
@@ -113,17 +113,6 @@ def revolved(profile_rz) -> TopoDS_Shape:
     poly.Close()
     face = BRepBuilderAPI_MakeFace(poly.Wire(), True).Face()
     return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1))).Shape()
-
-
-def tube_profile(r_out: float, r_in: float, z0: float, z1: float, chamfer: float) -> list:
-    """(r, z) polygon (mm) of a (hollow) cylinder with both outer edges chamfered by ``chamfer``."""
-    c = min(chamfer, 0.45 * (z1 - z0), 0.45 * (r_out - r_in))
-    outer = (
-        [(r_out - c, z0), (r_out, z0 + c), (r_out, z1 - c), (r_out - c, z1)]
-        if c > 0
-        else [(r_out, z0), (r_out, z1)]
-    )
-    return [(r_in, z0)] + outer + [(r_in, z1)]
 
 
 def rotated_z(shape, angle: float) -> TopoDS_Shape:

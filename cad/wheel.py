@@ -13,6 +13,7 @@ import numpy as np
 
 from ..geometry import mounting
 from ..geometry.design import Design
+from ..geometry.meridian import chamfered_tube
 from ..geometry.wheel import WheelLayout
 from . import surfaces as sf
 from .tessellation import ANGULAR_DEFLECTION, tessellate
@@ -59,7 +60,7 @@ def build_wheel(design: Design) -> WheelParts:
         (w.bore_radius, back + w.thickness),
     ]
     roller0 = sf.translated(
-        sf.revolved(sf.tube_profile(w.R, w.pin_radius, w.u_min, w.u_max, 0.0)), (w.a, 0.0, 0.0)
+        sf.revolved(chamfered_tube(w.R, w.pin_radius, w.u_min, w.u_max, 0.0)), (w.a, 0.0, 0.0)
     )
     pin0 = sf.translated(
         sf.revolved([(0.0, w.u_min), (w.pin_radius, w.u_min), (w.pin_radius, back), (0.0, back)]),

@@ -31,6 +31,7 @@ from itertools import pairwise
 from ..geometry import mounting
 from ..geometry.design import Design
 from ..geometry.errors import DesignError, InternalError
+from ..geometry.meridian import Meridian, chamfered_tube
 from ..geometry.groove import (
     ANGLE_MARGIN,
     N_PHI,
@@ -41,6 +42,7 @@ from ..geometry.groove import (
     split_neck_radius,
 )
 from . import surfaces as sf
+from .worm_faces import section_solid
 
 
 @dataclass(frozen=True)
@@ -107,12 +109,23 @@ def _section(design: Design, z_range, offsets, sampling: GrooveSampling):
     return cut, groove
 
 
-def _blank(design: Design, z_range: tuple[float, float]):
-    """The turned blank of a section (``z_range``, mm): tip cylinder, chamfers, plain bore."""
+def _meridian(design: Design, z_range: tuple[float, float]) -> Meridian:
+    """The meridian polygon of a section's turned blank: tip cylinder, chamfers, plain bore."""
     z0, z1 = z_range
-    return sf.revolved(
-        sf.tube_profile(design.tip_radius, _turned_bore(design), z0, z1, design.params.worm_chamfer)
-    )
+    tip, chamfer = design.tip_radius, design.params.worm_chamfer
+    return Meridian(tuple(chamfered_tube(tip, _turned_bore(design), z0, z1, chamfer)))
+
+
+def _blank(design: Design, z_range: tuple[float, float]):
+    """The turned blank of a section (``z_range``, mm) as a solid."""
+    return sf.revolved(_meridian(design, z_range).vertices)
+
+
+def _sewn_section(design: Design, z_range, offsets):
+    """One worm section assembled from its faces (no Boolean), and the sampled groove."""
+    groove = sample_groove(design, offsets, z_range)
+    solid = section_solid(groove_faces(groove), _meridian(design, z_range), design.z1)
+    return solid, groove
 
 
 def _turned_bore(design: Design) -> float:
@@ -176,10 +189,13 @@ SAMPLINGS = (
 def build_worm(design: Design) -> WormSolid:
     """Build the worm solid of a design.
 
-    The Boolean cut is tried with the groove sampled as in ``SAMPLINGS``, in order, until it
-    gives one valid solid (BRepCheck): OCCT's cut of some short worms came out empty or invalid
-    with the first sampling and whole with another (a = 150, Z2 = 120, R = 3.5, worm length 15.0 to
-    16.0 mm). ``construction`` names the sampling used and the failures before it.
+    Each section is assembled from its faces (:func:`rollerworm.cad.worm_faces.section_solid`:
+    trimmed groove faces and blank faces sewn, no Boolean). Should that fail, or give a solid
+    BRepCheck rejects, the Boolean cut of the blank by the groove is the fallback, tried with
+    the groove sampled as in ``SAMPLINGS``, in order, until it gives one valid solid (OCCT's
+    cut of some short worms came out empty or invalid with the first sampling and whole with
+    another: a = 150, Z2 = 120, R = 3.5, worm length 15.0 to 16.0 mm). ``construction`` names
+    the way used and the failures before it.
 
     Args:
         design: A resolved drive.
@@ -190,28 +206,55 @@ def build_worm(design: Design) -> WormSolid:
     Raises:
         DesignError: The groove leaves no depth, or the bore or its feature cuts the neck of
             a split worm.
-        InternalError: No sampling gave one valid solid.
+        InternalError: Neither the faces nor any sampling of the cut gave one valid solid.
     """
     failed: list[str] = []
-    for sampling in SAMPLINGS:
+    ways = [("assembled from its faces", lambda z, off: _sewn_section(design, z, off))]
+    ways += [
+        (
+            f"Boolean cut of the blank by the groove ({sampling.describe()})",
+            lambda z, off, sampling=sampling: _section(design, z, off, sampling),
+        )
+        for sampling in SAMPLINGS
+    ]
+    for how, make_section in ways:
         try:
-            worm = _cut_worm(design, sampling)
+            worm = _worm(design, make_section)
+        except DesignError:
+            raise
         except InternalError as exc:
-            failed.append(f"{sampling.describe()}: {exc}")
+            failed.append(f"{how}: {exc}")
+            continue
+        except Exception as exc:  # noqa: BLE001 - any failure of a way is the next way's turn
+            failed.append(f"{how}: {type(exc).__name__}: {exc}")
             continue
         if not sf.is_valid(worm.shape):  # BRepCheck: 0.05 s on the sample worm
-            failed.append(f"{sampling.describe()}: the solid is not valid (BRepCheck)")
+            failed.append(f"{how}: the solid is not valid (BRepCheck)")
             continue
-        how = f"Boolean cut of the blank by the groove ({sampling.describe()})"
+        joins = _joins(design)
+        if joins:
+            how += f"; {joins}"
         if failed:
-            how += f" after {'; '.join(failed)}"
+            how += f", after {'; '.join(failed)}"
         return replace(worm, construction=how)
-    raise InternalError("the worm could not be made by the Boolean cut: " + "; ".join(failed))
+    raise InternalError("the worm could not be made: " + "; ".join(failed))
 
 
-def _cut_worm(design: Design, sampling: GrooveSampling) -> WormSolid:
-    """The worm by Boolean cuts of the blank by the groove sampled as ``sampling`` says."""
-    sections = [_section(design, z, off, sampling) for z, off in design.sections()]
+def _joins(design: Design) -> str:
+    """What is added to the sections by Boolean operations on simple solids, in words."""
+    parts = []
+    if len(design.sections()) > 1:
+        parts.append("the two sections fused with the neck (Boolean fuse)")
+    feature = mounting.worm_feature(design)
+    if feature is not None:
+        parts.append(f"the bore with its {feature.kind} cut (Boolean cut)")
+    return "; ".join(parts)
+
+
+def _worm(design: Design, make_section) -> WormSolid:
+    """The worm from its sections (``make_section(z_range, offsets) -> (solid, groove)``):
+    one section, or two joined by the neck; then the bore feature cut."""
+    sections = [make_section(z, off) for z, off in design.sections()]
     grooves = tuple(g for _, g in sections)
     half = design.worm_length / 2
     bottom = min(g.bottom_min_radius((-half, half)) for g in grooves)
@@ -237,7 +280,7 @@ def _cut_worm(design: Design, sampling: GrooveSampling) -> WormSolid:
         g = design.split_gap / 2
         overlap = min(1.0, g / 2)
         neck_solid = sf.revolved(
-            sf.tube_profile(neck, _turned_bore(design), -g - overlap, g + overlap, 0.0)
+            chamfered_tube(neck, _turned_bore(design), -g - overlap, g + overlap, 0.0)
         )
         shape = sf.boolean("fuse", [sections[0][0]], [sections[1][0], neck_solid])
     tools = bore_tools(design, -half - 1.0, half + 1.0)

@@ -52,10 +52,8 @@ def test_report_holds_design_summary_and_measured_figures(build_dir):
     assert report["worm_length_mm"] == pytest.approx(summary["worm_length_mm"])
     assert report["max_flank_deviation_mm"] <= 1e-3
     assert report["worm_face_count"] > 4 and report["wheel_solid_count"] == 41
-    # the sample builds with the first groove sampling: no fallback named
-    assert report["worm_construction"] == (
-        "Boolean cut of the blank by the groove (groove continued 0.5 deg, 25 columns)"
-    )
+    # the sample's worm is sewn from its faces: no Boolean, no fallback named
+    assert report["worm_construction"] == "assembled from its faces"
     assert report["assembly_phi2_deg"] == pytest.approx(5 / 20)
     assert report["timings"]["total_s"] > 0
 

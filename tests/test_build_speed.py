@@ -17,6 +17,7 @@ from cad_samples import SAMPLES_DIR, built
 from test_startup import _probe
 
 from rollerworm.cad import surfaces as sf
+from rollerworm.geometry.meridian import chamfered_tube
 
 SAMPLE = str(SAMPLES_DIR / "paper-a75-z20.toml")
 
@@ -282,7 +283,7 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
     shell = sf.sew_solid(cw.groove_faces(sample_groove(d, offsets, z_range)))
     tools = [shell] + [sf.rotated_z(shell, 2 * math.pi * k / d.z1) for k in range(1, d.z1)]
     blank = sf.revolved(
-        sf.tube_profile(d.tip_radius, cw._turned_bore(d), *z_range, d.params.worm_chamfer)
+        chamfered_tube(d.tip_radius, cw._turned_bore(d), *z_range, d.params.worm_chamfer)
     )
     old = sf.single_solid(sf.boolean("cut", [blank], tools), "old")
     new = model.worm_solid.shape

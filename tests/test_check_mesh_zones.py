@@ -157,4 +157,11 @@ def test_failed_verification_meshes_everything_finely(sample, fine_mesh, monkeyp
     out = zoned_tessellation(shape, TOL / 2, MeshZones.of(design, None, TOL))
     BRepTools.Clean_s(shape)
     assert out.coarse_faces == 0
-    assert len(out.triangles) == len(fine_mesh.faces)
+    # the raw all-fine triangulation (the manifold of ``fine_mesh`` drops the 2 triangles of
+    # the sewn worm that are degenerate in float32)
+    from rollerworm.cad.tessellation import ANGULAR_DEFLECTION, tessellate
+
+    _, reference = tessellate(shape, TOL / 2, ANGULAR_DEFLECTION)
+    BRepTools.Clean_s(shape)
+    assert len(out.triangles) == len(reference)
+    assert 0 <= len(reference) - len(fine_mesh.faces) <= 4

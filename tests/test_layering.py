@@ -41,7 +41,8 @@ THIRD_PARTY = {
     "contact": {"numpy"},
     "load": {"numpy"},
     "machining": {"numpy"},
-    "cad": {"numpy", "OCP", "cadquery", "build123d"},
+    # scipy's splines and contourpy's contours trim the worm's faces (cad/trim.py)
+    "cad": {"numpy", "scipy", "contourpy", "OCP", "cadquery", "build123d"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
     "export": {"numpy", "PIL"},
     "exploration": {"numpy", "optuna", "dask", "distributed", "tqdm"},
@@ -61,6 +62,7 @@ KNOWN_THIRD_PARTY = {
     "tqdm",
     "vtk",
     "scipy",
+    "contourpy",
     "PIL",
     "optuna",
     "dask",

@@ -1,12 +1,14 @@
-"""The worm's Boolean cut and its fallback samplings (``cad.worm.SAMPLINGS``).
+"""The worm's construction: sewn from its faces, the Boolean cut and its fallback samplings.
 
 The family a = 150, Z1 = 1, Z2 = 120, R = 3.5 with ``worm_length`` 15.0 to 16.0 mm made
 OCCT's cut come out as 0 solids with the default groove sampling; every worm of it must now
-build, pass the audit and say which sampling made it.
+build (sewn from its faces), pass the audit and say how it was made; the Boolean cut with its
+samplings (``cad.worm.SAMPLINGS``) stays the fallback.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from rollerworm.cad import surfaces as sf
@@ -23,14 +25,22 @@ def family(length: float):
     return resolve(load_params("samples/paper-a75-z20.toml", FAMILY + [f"worm_length={length}"]))
 
 
+def _cut(design, sampling):
+    return cad_worm._worm(design, lambda z, off: cad_worm._section(design, z, off, sampling))
+
+
 @pytest.mark.proof
 @pytest.mark.parametrize("length", [15.4])
 def test_the_family_that_came_out_empty_builds_and_passes_the_audit(length):
     design = family(length)
     with pytest.raises(InternalError, match="0 solids instead of one"):
-        cad_worm._cut_worm(design, cad_worm.SAMPLINGS[0])  # the failure the fallback is for
+        _cut(design, cad_worm.SAMPLINGS[0])  # the Boolean's failure
     worm = cad_worm.build_worm(design)
-    assert "after groove continued 0.5 deg, 25 columns" in worm.construction
+    assert worm.construction == "assembled from its faces"
+    # the sewn worm is the cut that works (the second sampling): same volume within 1e-6
+    assert sf.volume(worm.shape) == pytest.approx(
+        sf.volume(_cut(design, cad_worm.SAMPLINGS[1]).shape), rel=1e-6
+    )
     result = audit_worm(design, worm.shape, step=True)
     assert result.passed, result.failures
     # the volume, by a second route: interpolated between two lengths that build at once (the
@@ -45,12 +55,33 @@ def test_the_family_that_came_out_empty_builds_and_passes_the_audit(length):
 
 
 @pytest.mark.proof
-def test_no_sampling_left_is_an_internal_error(monkeypatch):
+def test_no_way_left_is_an_internal_error(monkeypatch):
     design = family(15.4)
+
+    def fail(*args):
+        raise InternalError("forced for the test")
+
+    monkeypatch.setattr(cad_worm, "section_solid", fail)
     monkeypatch.setattr(cad_worm, "SAMPLINGS", cad_worm.SAMPLINGS[:1])
     with pytest.raises(InternalError) as info:
         cad_worm.build_worm(design)
-    assert "groove continued 0.5 deg, 25 columns: the worm came out as 0 solids" in str(info.value)
+    assert "assembled from its faces: forced for the test" in str(info.value)
+    assert "(groove continued 0.5 deg, 25 columns): the worm came out as 0 solids" in str(info.value)
+
+
+@pytest.mark.proof
+def test_every_length_of_the_family_is_sewn_from_its_faces_on_one_line():
+    """15.0 to 16.0 mm in 0.1 mm steps: each sewn, valid, and the volumes linear in the
+    length (the groove's section is the same at every z of the worm's middle)."""
+    lengths = [round(15.0 + 0.1 * k, 1) for k in range(11)]
+    volumes = []
+    for length in lengths:
+        worm = cad_worm.build_worm(family(length))
+        assert worm.construction == "assembled from its faces"
+        assert sf.is_valid(worm.shape)
+        volumes.append(sf.volume(worm.shape))
+    fit = np.polyfit(lengths, volumes, 1)
+    assert np.abs(np.polyval(fit, lengths) - volumes).max() < 1e-6 * max(volumes)
 
 
 def test_every_sampling_is_distinct_and_the_default_comes_first():
@@ -80,5 +111,5 @@ def test_a_split_worm_whose_merged_fuse_was_invalid_builds_valid():
     )
     worm = cad_worm.build_worm(design)
     assert sf.is_valid(worm.shape)
-    assert worm.construction.endswith("(groove continued 0.5 deg, 25 columns)")
+    assert worm.construction.startswith("assembled from its faces; the two sections fused")
     assert audit_worm(design, worm.shape).passed

@@ -1,0 +1,256 @@
+"""The faces of one blank face between the grooves: a planar arrangement of its curves.
+
+Pure numpy, mm and rad. A blank face (plane, cylinder or cone of the
+:class:`~rollerworm.geometry.meridian.Meridian`) is cut by the trim runs of the groove faces
+that end on it. In the face's 2D coordinates -- ``(x, y)`` on a plane, ``(theta, z)`` on a
+cylinder or cone, theta within ``[CUTS[0], CUTS[0] + 2 pi]`` -- the runs, the face's own
+boundary circles and, on a revolved face, the cut lines ``theta = CUTS`` (so that no face
+wraps around the axis) form a planar graph. Its bounded faces are found by walking each
+half-edge's next half-edge clockwise at the end node; a face is land (kept) when it lies
+outside the groove next to its runs, judged by the groove's outward normal there, and a
+face without runs takes the class of its neighbour across a cut line.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..geometry.arrays import FloatArray
+from ..geometry.errors import InternalError
+from ..geometry.meridian import FaceKind, Meridian
+from .trim import CUTS
+
+
+class CurveKind(enum.Enum):
+    """What a curve of the arrangement is."""
+
+    RUN = "run"  # a trim run of a groove face
+    LINE = "line"  # a straight line in the 2D coordinates: a cut line or a circle of a revolved face
+    ARC = "arc"  # a circle arc of a plane face, centred on the axis
+
+
+@dataclass(frozen=True)
+class TrimCurve:
+    """A trim run as the blank face sees it: points (n, 3), the pcurves' parameter (n,), the
+    groove's outward normals ``dS/ds x dS/dt`` (not unit) at the points (n, 3), in the world
+    frame (the start turned)."""
+
+    xyz: FloatArray
+    par: FloatArray
+    normals: FloatArray
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One curve of the arrangement, in the face's 2D coordinates.
+
+    Attributes:
+        kind: Run, straight line or arc.
+        pts: Points (n, 2) along it (for an arc: a polyline of it).
+        run: The trim curve (runs only).
+        arc: ``(radius, theta0, theta1)`` (arcs only), rad, counter-clockwise.
+    """
+
+    kind: CurveKind
+    pts: FloatArray
+    run: TrimCurve | None = None
+    arc: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A land face: its boundary as (curve, forward) in counter-clockwise order, and whether
+    it holds the bore circle (plane faces of a bored blank)."""
+
+    boundary: tuple[tuple[Curve, bool], ...]
+    holds_axis: bool
+
+
+def _key(p: FloatArray, scale: FloatArray) -> tuple[float, float]:
+    return (round(float(p[0] * scale[0]), 6), round(float(p[1] * scale[1]), 6))
+
+
+def faces(curves: list[Curve], scale: FloatArray) -> list[tuple[list[tuple[int, bool]], FloatArray]]:
+    """Bounded faces (counter-clockwise) of a planar graph whose curves meet at their ends only.
+
+    Args:
+        curves: The curves; ends closer than 1e-6 (scaled) are one node.
+        scale: Per-coordinate scale to lengths (mm per unit), for angles and areas.
+
+    Returns:
+        Per face its half-edges (curve index, forward) and its boundary polygon.
+
+    Raises:
+        InternalError: The walk does not close (curves that cross or a dangling end).
+    """
+    leaving: dict[tuple[float, float], list[tuple[float, int, bool]]] = {}
+    for ci, c in enumerate(curves):
+        for fwd, p0, p1 in ((True, c.pts[0], c.pts[1]), (False, c.pts[-1], c.pts[-2])):
+            d = (p1 - p0) * scale
+            leaving.setdefault(_key(p0, scale), []).append((math.atan2(d[1], d[0]), ci, fwd))
+    for lst in leaving.values():
+        lst.sort()
+    used: set[tuple[int, bool]] = set()
+    out = []
+    for ci in range(len(curves)):
+        for fwd in (True, False):
+            face: list[tuple[int, bool]] = []
+            h = (ci, fwd)
+            while h not in used:
+                used.add(h)
+                face.append(h)
+                c = curves[h[0]]
+                at = leaving[_key(c.pts[-1] if h[1] else c.pts[0], scale)]
+                back = next(i for i, (_, cj, fj) in enumerate(at) if cj == h[0] and fj != h[1])
+                _, cn, fn = at[back - 1]  # the next half-edge clockwise from the way back
+                h = (cn, fn)
+            if not face:
+                continue
+            if h != face[0]:
+                raise InternalError("the faces of a blank face do not close (crossing curves)")
+            poly = np.concatenate([curves[c].pts if f else curves[c].pts[::-1] for c, f in face])
+            q = poly * scale
+            area = 0.5 * np.sum(q[:, 0] * np.roll(q[:, 1], -1) - np.roll(q[:, 0], -1) * q[:, 1])
+            if area > 0:
+                out.append((face, poly))
+    return out
+
+
+def _is_land(m: Meridian, i: int, curves: list[Curve], face: list[tuple[int, bool]]) -> bool:
+    """Land when the face's inward direction on the blank face points out of the groove next
+    to its runs: the sum over three points of every run of the inward unit direction dotted
+    with the groove's normal, weighted by its length |dS/ds x dS/dt| (a pinched groove face's
+    normal, of no length, has no say)."""
+    vote = 0.0
+    for ci, fwd in face:
+        run = curves[ci].run
+        if run is None:
+            continue
+        n = len(run.xyz)
+        for k in {n // 4, n // 2, (3 * n) // 4}:
+            a, b = max(k - 1, 0), min(k + 1, n - 1)
+            tangent = (run.xyz[b] - run.xyz[a]) * (1.0 if fwd else -1.0)
+            inward = np.cross(m.param_normal(i, run.xyz[k]), tangent)
+            length = np.linalg.norm(inward)
+            if length > 0:
+                vote += float(inward @ run.normals[k]) / length
+    return vote > 0
+
+
+def revolved_pieces(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
+    """Land faces of the cylinder or cone of meridian edge ``i`` cut by ``runs``.
+
+    The runs are already split at the cut lines (:func:`rollerworm.cad.trim.split_at_cuts`).
+    """
+    (_, za), (_, zb) = m.edge(i)
+    w_lo, w_hi = min(za, zb), max(za, zb)
+    cuts = (CUTS[0], CUTS[1], CUTS[0] + 2 * math.pi)
+    curves: list[Curve] = []
+    on_w: dict[float, list[float]] = {w_lo: list(cuts), w_hi: list(cuts)}
+    on_cut: dict[int, list[float]] = {k: [w_lo, w_hi] for k in range(3)}
+    for run in runs:
+        q = m.coords(i, run.xyz)
+        middle = q[len(q) // 2, 0] if len(q) > 2 else 0.5 * (q[0, 0] + q[-1, 0])
+        q[:, 0] -= 2 * math.pi * math.floor((middle - CUTS[0]) / (2 * math.pi))
+        curves.append(Curve(CurveKind.RUN, q, run))
+        for p in (q[0], q[-1]):
+            for w in (w_lo, w_hi):
+                if abs(p[1] - w) < 1e-7:
+                    on_w[w].append(float(p[0]))
+            for k, c in enumerate(cuts):
+                if abs(p[0] - c) < 1e-7:
+                    on_cut[k].append(float(p[1]))
+    for k, c in enumerate(cuts):
+        ws = sorted(on_cut[k])
+        curves += [Curve(CurveKind.LINE, np.array([[c, a], [c, b]])) for a, b in zip(ws, ws[1:]) if b - a > 1e-9]
+    for w, ths in on_w.items():
+        ths = sorted(ths)
+        curves += [Curve(CurveKind.LINE, np.array([[a, w], [b, w]])) for a, b in zip(ths, ths[1:]) if b - a > 1e-9]
+    scale = np.array([max(m.edge(i)[0][0], m.edge(i)[1][0]), 1.0])
+    found = [face for face, _ in faces(curves, scale)]
+    land = _classified(m, i, curves, found)
+    return [Piece(tuple((curves[c], f) for c, f in face), False) for face, ok in zip(found, land, strict=True) if ok]
+
+
+def _classified(m: Meridian, i: int, curves: list[Curve], found: list) -> list[bool]:
+    """Land or not for each face of a revolved face. A face with runs is judged by them
+    (:func:`_is_land`); one without (a stretch wholly in a groove or wholly land, e.g. the half
+    of a chamfer cone that a wide groove covers) takes the class of a neighbour across a cut
+    line, which no groove boundary follows; lines theta = CUTS[0] and CUTS[0] + 2 pi are one."""
+    by_segment: dict[tuple, list[int]] = {}
+    for k, face in enumerate(found):
+        for ci, _ in face:
+            c = curves[ci]
+            if c.kind is CurveKind.LINE and abs(c.pts[0, 0] - c.pts[-1, 0]) < 1e-12:
+                theta = float(np.mod(c.pts[0, 0] - CUTS[0], 2 * math.pi))
+                theta = 0.0 if min(theta, 2 * math.pi - theta) < 1e-9 else theta
+                w = sorted((round(float(c.pts[0, 1]), 9), round(float(c.pts[-1, 1]), 9)))
+                by_segment.setdefault((round(theta, 9), *w), []).append(k)
+    neighbours: dict[int, set[int]] = {k: set() for k in range(len(found))}
+    for ks in by_segment.values():
+        for a in ks:
+            neighbours[a].update(b for b in ks if b != a)
+    land: dict[int, bool] = {}
+    for k, face in enumerate(found):
+        if any(curves[ci].run is not None for ci, _ in face):
+            land[k] = _is_land(m, i, curves, face)
+    todo = list(land)
+    while todo:
+        k = todo.pop()
+        for b in neighbours[k]:
+            if b not in land:
+                land[b] = land[k]
+                todo.append(b)
+    return [land.get(k, True) for k in range(len(found))]
+
+
+def plane_pieces(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
+    """Land faces of the end plane of meridian edge ``i`` cut by ``runs``.
+
+    The outer circle is split at the runs' ends and at the cut angles (so its arcs meet the
+    cone's or cylinder's circle edge for edge); the bore circle, when there is one, becomes a
+    hole of the face that contains the axis.
+    """
+    (ra, _), (rb, _) = m.edge(i)
+    r_out = max(ra, rb)
+    curves: list[Curve] = []
+    ends = list(CUTS)
+    for run in runs:
+        q = run.xyz[:, :2].copy()
+        curves.append(Curve(CurveKind.RUN, q, run))
+        for p in (q[0], q[-1]):
+            if abs(math.hypot(*p) - r_out) < 1e-6:
+                ends.append(math.atan2(p[1], p[0]))
+    ends = sorted(float(np.mod(a - CUTS[0], 2 * math.pi) + CUTS[0]) for a in ends)
+    for a, b in zip(ends, ends[1:] + [ends[0] + 2 * math.pi]):
+        t = np.linspace(a, b, max(3, math.ceil((b - a) / 0.05)))
+        pts = np.stack([r_out * np.cos(t), r_out * np.sin(t)], -1)
+        curves.append(Curve(CurveKind.ARC, pts, arc=(r_out, a, b)))
+    pieces = []
+    for face, poly in faces(curves, np.array([1.0, 1.0])):
+        if not any(curves[c].run is not None for c, _ in face) or _is_land(m, i, curves, face):
+            pieces.append(Piece(tuple((curves[c], f) for c, f in face), _contains(poly, (0.0, 0.0))))
+    return pieces
+
+
+def _contains(poly: FloatArray, p: tuple[float, float]) -> bool:
+    """Point in polygon (even-odd rule)."""
+    x, y = poly[:, 0], poly[:, 1]
+    x2, y2 = np.roll(x, -1), np.roll(y, -1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = ((y > p[1]) != (y2 > p[1])) & (p[0] < x + (p[1] - y) * (x2 - x) / (y2 - y))
+    return bool(cross.sum() % 2)
+
+
+def pieces_of(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
+    """Land faces of blank face ``i`` (plane, cylinder or cone; the axis has none)."""
+    kind = m.kind(i)
+    if kind is FaceKind.AXIS:
+        return []
+    if kind is FaceKind.PLANE:
+        return plane_pieces(m, i, runs)
+    return revolved_pieces(m, i, runs)
