@@ -29,7 +29,9 @@ class CurveKind(enum.Enum):
     """What a curve of the arrangement is."""
 
     RUN = "run"  # a trim run of a groove face
-    LINE = "line"  # a straight line in the 2D coordinates: a cut line or a circle of a revolved face
+    LINE = (
+        "line"  # a straight line in the 2D coordinates: a cut line or a circle of a revolved face
+    )
     ARC = "arc"  # a circle arc of a plane face, centred on the axis
 
 
@@ -74,7 +76,9 @@ def _key(p: FloatArray, scale: FloatArray) -> tuple[float, float]:
     return (round(float(p[0] * scale[0]), 6), round(float(p[1] * scale[1]), 6))
 
 
-def faces(curves: list[Curve], scale: FloatArray) -> list[tuple[list[tuple[int, bool]], FloatArray]]:
+def faces(
+    curves: list[Curve], scale: FloatArray
+) -> list[tuple[list[tuple[int, bool]], FloatArray]]:
     """Bounded faces (counter-clockwise) of a planar graph whose curves meet at their ends only.
 
     Args:
@@ -166,14 +170,26 @@ def revolved_pieces(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
                     on_cut[k].append(float(p[1]))
     for k, c in enumerate(cuts):
         ws = sorted(on_cut[k])
-        curves += [Curve(CurveKind.LINE, np.array([[c, a], [c, b]])) for a, b in zip(ws, ws[1:]) if b - a > 1e-9]
+        curves += [
+            Curve(CurveKind.LINE, np.array([[c, a], [c, b]]))
+            for a, b in zip(ws, ws[1:])
+            if b - a > 1e-9
+        ]
     for w, ths in on_w.items():
         ths = sorted(ths)
-        curves += [Curve(CurveKind.LINE, np.array([[a, w], [b, w]])) for a, b in zip(ths, ths[1:]) if b - a > 1e-9]
+        curves += [
+            Curve(CurveKind.LINE, np.array([[a, w], [b, w]]))
+            for a, b in zip(ths, ths[1:])
+            if b - a > 1e-9
+        ]
     scale = np.array([max(m.edge(i)[0][0], m.edge(i)[1][0]), 1.0])
     found = [face for face, _ in faces(curves, scale)]
     land = _classified(m, i, curves, found)
-    return [Piece(tuple((curves[c], f) for c, f in face), False) for face, ok in zip(found, land, strict=True) if ok]
+    return [
+        Piece(tuple((curves[c], f) for c, f in face), False)
+        for face, ok in zip(found, land, strict=True)
+        if ok
+    ]
 
 
 def _classified(m: Meridian, i: int, curves: list[Curve], found: list) -> list[bool]:
@@ -233,7 +249,9 @@ def plane_pieces(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
     pieces = []
     for face, poly in faces(curves, np.array([1.0, 1.0])):
         if not any(curves[c].run is not None for c, _ in face) or _is_land(m, i, curves, face):
-            pieces.append(Piece(tuple((curves[c], f) for c, f in face), _contains(poly, (0.0, 0.0))))
+            pieces.append(
+                Piece(tuple((curves[c], f) for c, f in face), _contains(poly, (0.0, 0.0)))
+            )
     return pieces
 
 

@@ -57,7 +57,10 @@ class Patch:
     @functools.cached_property
     def _bases(self) -> dict[tuple[str, int], BSpline]:
         out = {}
-        for name, knots, k in (("s", self.s_knots, self.s_degree), ("t", self.t_knots, self.t_degree)):
+        for name, knots, k in (
+            ("s", self.s_knots, self.s_degree),
+            ("t", self.t_knots, self.t_degree),
+        ):
             b = BSpline(knots, np.eye(len(knots) - k - 1), k, extrapolate=True)
             out[(name, 0)], out[(name, 1)] = b, b.derivative(1)
         return out
@@ -74,7 +77,9 @@ class Patch:
         out = self._combine(b[("s", 0)](s.ravel()), b[("t", 0)](t.ravel()))
         return out.reshape(*s.shape, 3)
 
-    def derivatives(self, s: FloatArray, t: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    def derivatives(
+        self, s: FloatArray, t: FloatArray
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
         """``S``, ``dS/ds`` and ``dS/dt`` at the parameter pairs, each (..., 3)."""
         s, t = np.asarray(s, float), np.asarray(t, float)
         b = self._bases
@@ -154,7 +159,9 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
     volume = 0.0
     for j, p in enumerate(patches):
         s0, s1, t0, t1 = p.bounds
-        S, T = np.meshgrid(0.5 * (s0 + s1 + (s1 - s0) * x), 0.5 * (t0 + t1 + (t1 - t0) * x), indexing="ij")
+        S, T = np.meshgrid(
+            0.5 * (s0 + s1 + (s1 - s0) * x), 0.5 * (t0 + t1 + (t1 - t0) * x), indexing="ij"
+        )
         P, Ps, Pt = p.derivatives(S, T)
         weight = np.outer(w, w) * 0.25 * (s1 - s0) * (t1 - t0)
         flux = np.einsum("ijc,ijc->ij", P, np.cross(Ps, Pt))

@@ -12,8 +12,8 @@ exact surface and constraint by Newton's method:
 * where the curve meets a side of the rectangle, onto ``g_i = 0`` along that side; the
   neighbouring face shares the side's curve, so both find the same point.
 
-Each trim curve is then sampled evenly and densely enough (:func:`_resampled`) that the cubic splines
-through its points in the groove face's parameters and in the blank face's coordinates (one
+Each trim curve is then sampled evenly and densely enough (:func:`_resampled`) that the cubic
+splines through its points in the groove face's parameters and in the blank face's coordinates (one
 parameter, :func:`parameter`) meet the constraint and each other within
 TOLERANCE; the CAD layer builds both pcurves of the edge from exactly these splines.
 """
@@ -34,8 +34,9 @@ from ..geometry.meridian import Meridian
 from .patch import Patch
 
 FINE = 4  # contour grid per patch grid cell
-STEP = 0.6  # mm, first spacing of a trim curve's points
-TOLERANCE = 1e-6  # mm, trim curves on both faces and on the constraint (sewing: 1e-4)
+STEP = 2.0  # mm, first spacing of a trim curve's points
+TOLERANCE = 1e-5  # mm, trim curves on both faces and on the constraint (sewing: 1e-4)
+PARAMETER_WEIGHT = 0.1  # of the patch's size: the parameter's share of a trim curve's parameter
 CUTS = (0.3173, 0.3173 + math.pi)  # rad: lines theta = const splitting every revolved face
 
 
@@ -78,12 +79,13 @@ class Trim:
 
 def parameter(patch: Patch, st: FloatArray) -> FloatArray:
     """The pcurves' common parameter along a trim curve, mm: its 3D chord length plus its
-    chord length in the patch's parameters times the patch's size. Where the patch is pinched
-    (a groove-bottom piece a few micrometres wide), the curve turns in the parameters within a
-    micrometre in space; this parameter still spaces the points there, so neither spline
+    chord length in the patch's parameters times PARAMETER_WEIGHT of the patch's size. Where
+    the patch is pinched (a groove-bottom piece a few micrometres wide), the curve turns in the
+    parameters within a micrometre in space; this parameter still spaces the points there, so
+    neither spline
     rings."""
     d3 = np.linalg.norm(np.diff(patch.points(st[:, 0], st[:, 1]), axis=0), axis=1)
-    d2 = np.linalg.norm(np.diff(st, axis=0), axis=1) * patch.size
+    d2 = np.linalg.norm(np.diff(st, axis=0), axis=1) * (PARAMETER_WEIGHT * patch.size)
     return np.r_[0.0, np.cumsum(d3 + d2)]
 
 
@@ -110,7 +112,9 @@ def _theta(patch: Patch, st: FloatArray) -> tuple[FloatArray, FloatArray]:
     return np.arctan2(P[:, 1], P[:, 0]), np.stack(grad, -1)
 
 
-def _onto(patch: Patch, m: Meridian, i: int, st: FloatArray, fixed: int | None = None) -> FloatArray:
+def _onto(
+    patch: Patch, m: Meridian, i: int, st: FloatArray, fixed: int | None = None
+) -> FloatArray:
     """Newton: parameters moved onto g_i = 0, freely (least-norm step) or along a side
     (``fixed`` = 0 keeps s, 1 keeps t)."""
     st = st.copy()
@@ -187,11 +191,11 @@ def trim(patch: Patch, m: Meridian, n_s: int, n_t: int) -> Trim:
         return Trim((), False)
     if G.max() < 0:
         return Trim((), True)
-    polys, offsets = contourpy.contour_generator(tt, ss, G, fill_type="OuterOffset").filled(
-        float(G.min()) - 1.0, 0.0
-    )
+    generator = contourpy.contour_generator(tt, ss, G, fill_type="OuterOffset")
+    polys, offsets = generator.filled(float(G.min()) - 1.0, 0.0)[:2]
     rings = []
     for poly, off in zip(polys, offsets, strict=True):
+        assert poly is not None and off is not None  # OuterOffset: points and offsets per polygon
         if len(off) > 2:
             raise InternalError("a groove face keeps a region with a hole inside the blank")
         ring = poly[off[0] : off[1]][:, ::-1]  # contourpy's (x, y) is (t, s)
@@ -366,7 +370,9 @@ def split_at_cuts(patch: Patch, m: Meridian, run: Run, turn: float) -> list[Run]
     pieces, cur = [], [run.st[0]]
     for j in range(1, len(run.st)):
         if k[j] != k[j - 1]:
-            c = crossing(0.5 * (run.st[j] + run.st[j - 1]), CUTS[0] + max(k[j], k[j - 1]) * math.pi - turn)
+            c = crossing(
+                0.5 * (run.st[j] + run.st[j - 1]), CUTS[0] + max(k[j], k[j - 1]) * math.pi - turn
+            )
             pieces.append(np.array(cur + [c]))
             cur = [c]
         cur.append(run.st[j])
@@ -374,9 +380,15 @@ def split_at_cuts(patch: Patch, m: Meridian, run: Run, turn: float) -> list[Run]
     out = []
     for seg in pieces:
         d = np.linalg.norm(seg - seg[0], axis=1), np.linalg.norm(seg - seg[-1], axis=1)
-        keep = [0] + [j for j in range(1, len(seg) - 1) if min(d[0][j], d[1][j]) > 1e-6] + [len(seg) - 1]
+        keep = (
+            [0]
+            + [j for j in range(1, len(seg) - 1) if min(d[0][j], d[1][j]) > 1e-6]
+            + [len(seg) - 1]
+        )
         seg = seg[keep]
         if len(seg) >= 2 and np.linalg.norm(seg[-1] - seg[0]) > 1e-12:
             seg = _resampled(patch, m, run.label, seg)
-            out.append(Run(None, run.label, seg, patch.points(seg[:, 0], seg[:, 1]), parameter(patch, seg)))
+            out.append(
+                Run(None, run.label, seg, patch.points(seg[:, 0], seg[:, 1]), parameter(patch, seg))
+            )
     return out

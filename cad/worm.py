@@ -31,7 +31,6 @@ from itertools import pairwise
 from ..geometry import mounting
 from ..geometry.design import Design
 from ..geometry.errors import DesignError, InternalError
-from ..geometry.meridian import Meridian, chamfered_tube
 from ..geometry.groove import (
     ANGLE_MARGIN,
     N_PHI,
@@ -41,6 +40,7 @@ from ..geometry.groove import (
     sample_groove,
     split_neck_radius,
 )
+from ..geometry.meridian import Meridian, chamfered_tube
 from . import surfaces as sf
 from .worm_faces import section_solid
 

@@ -135,6 +135,7 @@ class _Blank:
         edges = []
         for curve, fwd in piece.boundary:
             if curve.kind is ar.CurveKind.ARC:
+                assert curve.arc is not None  # every arc carries its circle
                 radius, a, b = curve.arc
                 circle = Geom2d_Circle(gp_Ax2d(gp_Pnt2d(0, 0), gp_Dir2d(1, 0)), radius)
                 e = BRepBuilderAPI_MakeEdge(circle, surface, a, b).Edge()
@@ -142,6 +143,7 @@ class _Blank:
                 continue
             pts = self.uv(i, curve.pts if fwd else curve.pts[::-1])
             if curve.kind is ar.CurveKind.RUN:
+                assert curve.run is not None  # every run carries its trim curve
                 par = curve.run.par
                 edges.append(_edge(surface, pts, par if fwd else par[-1] - par[::-1]))
             else:
@@ -206,6 +208,7 @@ def section_solid(faces: list, m: Meridian, starts: int):
                     split += tr.split_at_cuts(patch, m, run, turn) if revolved else [run]
                 for run in split:
                     if run.side is None:
+                        assert run.par is not None  # a trim run has its parameter
                         _, ps, pt = patch.derivatives(run.st[:, 0], run.st[:, 1])
                         n = sign * np.cross(ps, pt)
                         runs[run.label].append(ar.TrimCurve(run.xyz @ rot.T, run.par, n @ rot.T))

@@ -84,7 +84,7 @@ class Meridian:
         return np.stack([np.unwrap(np.arctan2(pts[:, 1], pts[:, 0])), pts[:, 2]], -1)
 
     def point(self, i: int, q: FloatArray) -> FloatArray:
-        """Points (n, 3) of face ``i`` at 2D coordinates ``q`` (n, 2) (inverse of :meth:`coords`)."""
+        """Points (n, 3) of face ``i`` at 2D coordinates ``q`` (n, 2), inverse of :meth:`coords`."""
         (r0, z0), (r1, z1) = self.edge(i)
         if self.kind(i) is FaceKind.PLANE:
             return np.stack([q[:, 0], q[:, 1], np.full(len(q), z0)], -1)

@@ -237,9 +237,11 @@ def run_case(
     from rollerworm.cad.worm import build_worm
 
     try:
-        shape = build_worm(design).shape
+        worm = build_worm(design)
     except DesignError as exc:
         return _refused("cad", exc, started)
+    shape = worm.shape
+    figures["worm_construction"] = worm.construction
     stage = _lap(figures, "build", stage)
     audit = audit_worm(
         design,
@@ -514,7 +516,8 @@ def summarize(results: list[Result]) -> dict[str, Any]:
         ``count``, counts per status, ``refusal_kinds`` (kind, count, example), ``failures``
         (each failed or hung case: index, status, parameters, message), ``slowest`` (index,
         seconds, parameters), ``max_flank_deviation`` (index, um, parameters; over built
-        cases), ``seconds_median`` and ``seconds_p95``.
+        cases), ``fallbacks`` (worms sewn from their faces, and the cases that needed the
+        Boolean fallback), ``seconds_median`` and ``seconds_p95``.
     """
     counts = collections.Counter(r["status"] for r in results)
     failures = [
@@ -528,7 +531,19 @@ def summarize(results: list[Result]) -> dict[str, Any]:
         refusal_kinds=_refusal_kinds(results),
         failures=failures,
         max_flank_deviation=_deviation(results),
+        fallbacks=_fallbacks(results),
         **_times(results),
+    )
+
+
+def _fallbacks(results: list[Result]) -> dict[str, Any]:
+    """How the worms that were made were made: ``sewn`` (assembled from their faces) and the
+    cases whose worm needed the Boolean fallback (index, construction)."""
+    made = [r for r in results if "worm_construction" in r]
+    cut = [r for r in made if not r["worm_construction"].startswith("assembled from its faces")]
+    return dict(
+        sewn=len(made) - len(cut),
+        boolean=[dict(index=r["index"], construction=r["worm_construction"]) for r in cut],
     )
 
 
@@ -544,6 +559,12 @@ def tally_lines(summary: dict[str, Any], seed: int) -> list[str]:
         f"{f['message'][:300]}"
         for f in summary["failures"]
     ]
+    ways = summary["fallbacks"]
+    lines.append(
+        f"worms sewn from their faces: {ways['sewn']}, by the Boolean fallback: "
+        f"{len(ways['boolean'])}"
+    )
+    lines += [f"  FALLBACK case {c['index']}: {c['construction'][:300]}" for c in ways["boolean"]]
     if summary["slowest"]:
         s = summary["slowest"]
         lines.append(f"slowest: case {s['index']}, {s['seconds']:.1f} s  {json.dumps(s['values'])}")

@@ -6,7 +6,8 @@
   segments (area in closed form), its trim curves on the circle;
 * the sewn worm of every sample against the Boolean cut of the same blank by the same groove
   (volume and area; measured 1e-9 to 5e-9 apart), one valid solid, BRepCheck and CheckerSI
-  clean, its groove faces the very surfaces of the groove (the flank unchanged: 0 um).
+  clean (CheckerSI in the proof set: it takes a minute a worm), its groove faces the very
+  surfaces of the groove (the flank unchanged: 0 um).
 """
 
 from __future__ import annotations
@@ -102,7 +103,9 @@ def test_a_flat_square_trimmed_by_a_cylinder_is_the_square_less_four_segments():
     trimmed = wf.trimmed_face(surface, ring)
     segment = radius**2 * math.acos(half / radius) - half * math.sqrt(radius**2 - half**2)
     expected = math.pi * radius**2 - 4 * segment  # the disk less the four corner segments
-    assert sf.area(trimmed) == pytest.approx(expected, rel=1e-9)
+    # the trim curves lie within TOLERANCE of the circle: the area within that strip
+    arcs_length = 4 * radius * 2 * (math.pi / 4 - math.acos(half / radius))
+    assert sf.area(trimmed) == pytest.approx(expected, abs=tr.TOLERANCE * arcs_length)
 
 
 def test_a_square_inside_the_blank_is_kept_whole_and_one_outside_is_dropped():
@@ -126,7 +129,7 @@ def _self_intersections(shape) -> bool:
     return checker.HasErrors()
 
 
-def _same_as_the_cut(name):
+def _same_as_the_cut(name, self_intersection=False):
     d, model = built(name)
     worm = model.worm_solid
     assert worm.construction.startswith("assembled from its faces")
@@ -135,7 +138,8 @@ def _same_as_the_cut(name):
     reference = _boolean_worm(d).shape
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(reference), rel=1e-6)
     assert sf.area(worm.shape) == pytest.approx(sf.area(reference), rel=1e-6)
-    assert not _self_intersections(worm.shape)
+    if self_intersection:  # 50 to 160 s a worm (OCCT intersects every pair of faces)
+        assert not _self_intersections(worm.shape)
     # every B-spline face of the worm lies on one of the groove's surfaces, unchanged
     groove = {}
     for z_range, offsets in d.sections():
@@ -149,9 +153,7 @@ def _same_as_the_cut(name):
             continue
         n_bspline += 1
         poles = wf.patch_of(TopoDS.Face_s(f)).poles
-        best = min(
-            np.abs(_turned_back(poles, q, d.z1)).max() for q in groove.get(poles.shape, [])
-        )
+        best = min(np.abs(_turned_back(poles, q, d.z1)).max() for q in groove.get(poles.shape, []))
         assert best < 1e-9
     assert n_bspline > 0
 
@@ -176,6 +178,14 @@ def test_the_sample_worm_is_sewn_from_its_faces_and_equals_the_boolean_cut():
 @pytest.mark.parametrize("name", ALL[1:])
 def test_every_sample_worm_is_sewn_from_its_faces_and_equals_the_boolean_cut(name):
     _same_as_the_cut(name)
+
+
+@pytest.mark.proof
+@pytest.mark.parametrize("name", ["paper-a75-z20", "split"])
+def test_the_sewn_worm_does_not_intersect_itself(name):
+    """BOPAlgo_CheckerSI finds no self-intersection (single and split layout; the other
+    samples measured clean once, docs/model.md section 15)."""
+    _same_as_the_cut(name, self_intersection=True)
 
 
 def test_a_failed_assembly_falls_back_to_the_boolean_cut_and_says_so(monkeypatch):

@@ -66,7 +66,9 @@ def test_no_way_left_is_an_internal_error(monkeypatch):
     with pytest.raises(InternalError) as info:
         cad_worm.build_worm(design)
     assert "assembled from its faces: forced for the test" in str(info.value)
-    assert "(groove continued 0.5 deg, 25 columns): the worm came out as 0 solids" in str(info.value)
+    assert "(groove continued 0.5 deg, 25 columns): the worm came out as 0 solids" in str(
+        info.value
+    )
 
 
 @pytest.mark.proof

@@ -11,6 +11,7 @@ from cad_samples import audited, built, sample, worm_of  # noqa: F401  (fixture)
 from rollerworm.cad import audit
 from rollerworm.cad import surfaces as sf
 from rollerworm.cad.tessellation import tessellate
+from rollerworm.cad.trim import TOLERANCE
 from rollerworm.geometry.flank_samples import random_flank_points
 
 
@@ -97,9 +98,10 @@ def test_groove_reaches_below_the_roller_end_and_above_the_tip(sample):
     # the groove bottom is below the roller's free end, and the worm is no wider than the tip
     assert model.worm_solid.bottom_min_radius < design.u_min
     v, _ = tessellate(model.worm_solid.shape, 0.005, 0.1)  # nodes lie on the faces
-    # to float32 resolution: the nodes leave OCCT through its STL writer
+    # to float32 resolution (the nodes leave OCCT through its STL writer) and the trim curves'
+    # accuracy: an edge of the sewn worm lies within trim.TOLERANCE of both its faces
     eps = 2 * float(np.spacing(np.float32(max(design.tip_radius, design.worm_length / 2))))
-    assert np.hypot(v[:, 0], v[:, 1]).max() <= design.tip_radius + eps
+    assert np.hypot(v[:, 0], v[:, 1]).max() <= design.tip_radius + eps + TOLERANCE
     assert v[:, 2].max() - v[:, 2].min() == pytest.approx(design.worm_length, abs=eps)
 
 
