@@ -12,10 +12,10 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import BSpline
 
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
+from .splines import basis, nonzero_basis
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,50 +54,45 @@ class Patch:
         extent = np.ptp(self.poles.reshape(-1, 3), axis=0)
         return float(np.linalg.norm(extent) / np.hypot(s1 - s0, t1 - t0))
 
-    @functools.cached_property
-    def _bases(self) -> dict[tuple[str, int], BSpline]:
-        out = {}
-        for name, knots, k in (
-            ("s", self.s_knots, self.s_degree),
-            ("t", self.t_knots, self.t_degree),
-        ):
-            b = BSpline(knots, np.eye(len(knots) - k - 1), k, extrapolate=True)
-            out[(name, 0)], out[(name, 1)] = b, b.derivative(1)
-        return out
+    def _basis(self, which: str, x: FloatArray, derivative: bool = False):
+        knots, k = (self.s_knots, self.s_degree) if which == "s" else (self.t_knots, self.t_degree)
+        return nonzero_basis(knots, k, np.ravel(x), derivative)
 
-    def _combine(self, bs: FloatArray, bt: FloatArray) -> FloatArray:
-        n_s, n_t, _ = self.poles.shape
-        rows = (bs @ self.poles.reshape(n_s, n_t * 3)).reshape(len(bs), n_t, 3)
-        return (rows * bt[:, :, None]).sum(1)
+    def _combine(self, vs, fs, vt, ft) -> FloatArray:
+        """Points from the non-zero basis values and first indices in s and in t."""
+        rows = fs[:, None] + np.arange(vs.shape[1])
+        cols = ft[:, None] + np.arange(vt.shape[1])
+        poles = self.poles[rows[:, :, None], cols[:, None, :]]  # (m, ks + 1, kt + 1, 3)
+        return np.einsum("ma,mb,mabc->mc", vs, vt, poles)
 
     def points(self, s: FloatArray, t: FloatArray) -> FloatArray:
         """``S`` at the parameter pairs ``(s, t)`` (equal shapes): points (..., 3), mm."""
         s, t = np.asarray(s, float), np.asarray(t, float)
-        b = self._bases
-        out = self._combine(b[("s", 0)](s.ravel()), b[("t", 0)](t.ravel()))
-        return out.reshape(*s.shape, 3)
+        vs, _, fs = self._basis("s", s)
+        vt, _, ft = self._basis("t", t)
+        return self._combine(vs, fs, vt, ft).reshape(*s.shape, 3)
 
     def derivatives(
         self, s: FloatArray, t: FloatArray
     ) -> tuple[FloatArray, FloatArray, FloatArray]:
         """``S``, ``dS/ds`` and ``dS/dt`` at the parameter pairs, each (..., 3)."""
         s, t = np.asarray(s, float), np.asarray(t, float)
-        b = self._bases
-        bs, bt = b[("s", 0)](s.ravel()), b[("t", 0)](t.ravel())
-        ds, dt = b[("s", 1)](s.ravel()), b[("t", 1)](t.ravel())
+        vs, ds, fs = self._basis("s", s, True)
+        vt, dt, ft = self._basis("t", t, True)
         shape = (*s.shape, 3)
         return (
-            self._combine(bs, bt).reshape(shape),
-            self._combine(ds, bt).reshape(shape),
-            self._combine(bs, dt).reshape(shape),
+            self._combine(vs, fs, vt, ft).reshape(shape),
+            self._combine(ds, fs, vt, ft).reshape(shape),
+            self._combine(vs, fs, dt, ft).reshape(shape),
         )
 
     def grid(self, s: FloatArray, t: FloatArray) -> FloatArray:
         """``S`` on the grid ``s x t``: points (len(s), len(t), 3), mm."""
-        b = self._bases
         n_s, n_t, _ = self.poles.shape
-        rows = (b[("s", 0)](s) @ self.poles.reshape(n_s, n_t * 3)).reshape(len(s), n_t, 3)
-        return np.tensordot(rows, b[("t", 0)](t), axes=([1], [1])).transpose(0, 2, 1)
+        bs = basis(self.s_knots, self.s_degree, s)
+        rows = (bs @ self.poles.reshape(n_s, n_t * 3)).reshape(len(s), n_t, 3)
+        bt = basis(self.t_knots, self.t_degree, t)
+        return np.tensordot(rows, bt, axes=([1], [1])).transpose(0, 2, 1)
 
 
 def _side_paths(p: Patch) -> dict[int, tuple[FloatArray, FloatArray]]:
@@ -120,7 +115,7 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
     Neighbours sharing a whole side get opposite traversal directions of it (a consistent
     orientation); a side met by several shorter sides (the ends of the groove top against
     the split cap) is skipped, the rest keeps the patches connected. The sign of the enclosed
-    volume (divergence theorem, 8 x 8 Gauss points per patch) then fixes the global sense.
+    volume (divergence theorem, 4 x 4 Gauss points per patch) then fixes the global sense.
 
     Raises:
         InternalError: The patches do not form one connected, orientable closed surface.
@@ -155,7 +150,7 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
                 raise InternalError("the groove faces cannot be oriented consistently")
     if len(sign) != len(patches):
         raise InternalError("the groove faces do not form one connected surface")
-    x, w = np.polynomial.legendre.leggauss(8)
+    x, w = np.polynomial.legendre.leggauss(4)
     volume = 0.0
     for j, p in enumerate(patches):
         s0, s1, t0, t1 = p.bounds

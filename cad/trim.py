@@ -1,6 +1,6 @@
 """Groove faces trimmed by the turned blank: the boundary curves of the worm's faces.
 
-Pure numpy (with scipy's splines and contourpy's filled contours), worm frame, mm. A groove
+Numpy (with contourpy's filled contours), worm frame, mm. A groove
 face :class:`~rollerworm.cad.patch.Patch` keeps the part inside the blank, the region
 ``G(s, t) = max_i g_i(S(s, t)) <= 0`` of its parameter rectangle (``g_i``: signed distance to
 meridian edge ``i``, :class:`~rollerworm.geometry.meridian.Meridian`). The region is found
@@ -26,12 +26,12 @@ from dataclasses import dataclass, replace
 
 import contourpy
 import numpy as np
-from scipy.interpolate import BSpline, make_interp_spline
 
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
 from ..geometry.meridian import Meridian
 from .patch import Patch
+from .splines import Spline, interpolating
 
 FINE = 4  # contour grid per patch grid cell
 STEP = 2.0  # mm, first spacing of a trim curve's points
@@ -89,9 +89,9 @@ def parameter(patch: Patch, st: FloatArray) -> FloatArray:
     return np.r_[0.0, np.cumsum(d3 + d2)]
 
 
-def interp(par: FloatArray, pts: FloatArray) -> BSpline:
+def interp(par: FloatArray, pts: FloatArray) -> Spline:
     """Interpolating spline of a pcurve: cubic not-a-knot (lower degree for few points)."""
-    return make_interp_spline(par, pts, k=min(3, len(par) - 1))
+    return interpolating(par, pts)
 
 
 def _g(patch: Patch, m: Meridian, i: int, st: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -120,7 +120,7 @@ def _onto(
     st = st.copy()
     for _ in range(12):
         g, grad = _g(patch, m, i, st)
-        if np.abs(g).max() < 1e-12:
+        if np.abs(g).max() < 1e-11:
             return st
         if fixed is None:
             st -= (g / (grad**2).sum(-1))[:, None] * grad
@@ -320,7 +320,7 @@ def _resampled(patch: Patch, m: Meridian, i: int, seg: FloatArray) -> FloatArray
     seg = _distinct(patch, seg)
     step = STEP
     for _ in range(14):
-        for _ in range(2):
+        for _ in range(2 if step == STEP else 1):  # later rounds start from even points
             d = parameter(patch, seg)
             if d[-1] < 1e-9:
                 return seg[[0, -1]]
@@ -352,7 +352,8 @@ def _accurate(patch: Patch, m: Meridian, i: int, seg: FloatArray) -> bool:
 
 def split_at_cuts(patch: Patch, m: Meridian, run: Run, turn: float) -> list[Run]:
     """A trim run on a revolved face split where it crosses the cut lines (``CUTS`` + k 2 pi,
-    world angle; the patch is turned by ``turn`` rad in the world), each piece made accurate."""
+    world angle; the patch is turned by ``turn`` rad in the world); a piece whose splines are
+    no longer accurate (the exact crossing point next to a close one) is resampled."""
     th = np.unwrap(np.arctan2(run.xyz[:, 1], run.xyz[:, 0])) + turn
     k = np.floor((th - CUTS[0]) / math.pi)
     if (k == k[0]).all():
@@ -387,7 +388,8 @@ def split_at_cuts(patch: Patch, m: Meridian, run: Run, turn: float) -> list[Run]
         )
         seg = seg[keep]
         if len(seg) >= 2 and np.linalg.norm(seg[-1] - seg[0]) > 1e-12:
-            seg = _resampled(patch, m, run.label, seg)
+            if len(seg) < 4 or not _accurate(patch, m, run.label, seg):
+                seg = _resampled(patch, m, run.label, seg)
             out.append(
                 Run(None, run.label, seg, patch.points(seg[:, 0], seg[:, 1]), parameter(patch, seg))
             )

@@ -41,8 +41,8 @@ THIRD_PARTY = {
     "contact": {"numpy"},
     "load": {"numpy"},
     "machining": {"numpy"},
-    # scipy's splines and contourpy's contours trim the worm's faces (cad/trim.py)
-    "cad": {"numpy", "scipy", "contourpy", "OCP", "cadquery", "build123d"},
+    # contourpy's filled contours find the part of a groove face inside the blank (cad/trim.py)
+    "cad": {"numpy", "contourpy", "OCP", "cadquery", "build123d"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
     "export": {"numpy", "PIL"},
     "exploration": {"numpy", "optuna", "dask", "distributed", "tqdm"},
