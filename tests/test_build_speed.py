@@ -286,8 +286,10 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
         chamfered_tube(d.tip_radius, cw._turned_bore(d), *z_range, d.params.worm_chamfer)
     )
     old = sf.single_solid(sf.boolean("cut", [blank], tools), "old")
-    new = model.worm_solid.shape
+    # the compound cut of the Boolean fallback (the model's worm is sewn from its faces)
+    new = cw._section(d, z_range, offsets, cw.SAMPLINGS[0])[0]
     assert sf.face_count(new) == sf.face_count(old)
+    assert sf.volume(model.worm_solid.shape) == pytest.approx(sf.volume(old), rel=1e-6)
     assert sf.volume(new) == pytest.approx(sf.volume(old), rel=1e-9)
     assert sf.area(new) == pytest.approx(sf.area(old), rel=1e-6)
 
@@ -295,7 +297,7 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
 @pytest.mark.proof
 def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     """The design of the 300-design run (seed 2026, case seed 2061) whose compound cut comes out
-    invalid: the worm is the valid one-tool-per-start cut, one solid, on eq. (22)."""
+    invalid: the fallback's cut is redone with one tool per start, and is the worm."""
     from rollerworm.cad.audit import audit_worm
     from rollerworm.cad.surfaces import is_valid
     from rollerworm.cad.worm import build_worm
@@ -315,8 +317,22 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
             )
         )
     )
-    shape = build_worm(design).shape
-    assert is_valid(shape) and sf.face_count(shape) == 59
+    import rollerworm.cad.worm as cw
+
+    # the Boolean fallback: the compound cut is redone per start, valid, 59 faces
+    ((z_range, offsets),) = design.sections()
+    cut = cw._section(design, z_range, offsets, cw.SAMPLINGS[0])[0]
+    assert is_valid(cut) and sf.face_count(cut) == 59
+    # the sewn worm of this design is refused by BRepCheck (not yet understood, docs/model.md
+    # section 15), so the build falls back to that cut and says so
+    worm = build_worm(design)
+    assert worm.construction == (
+        "Boolean cut of the blank by the groove (groove continued 0.5 deg, 25 columns), "
+        "after assembled from its faces: the solid is not valid (BRepCheck)"
+    )
+    shape = worm.shape
+    assert is_valid(shape)
+    assert sf.volume(shape) == pytest.approx(sf.volume(cut), rel=1e-6)
     audit = audit_worm(design, shape, flank_points=100, stl_tolerance=0.05)
     assert audit.passed, audit.failures
 
