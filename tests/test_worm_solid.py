@@ -102,7 +102,9 @@ def test_groove_reaches_below_the_roller_end_and_above_the_tip(sample):
     # accuracy: an edge of the sewn worm lies within trim.TOLERANCE of both its faces
     eps = 2 * float(np.spacing(np.float32(max(design.tip_radius, design.worm_length / 2))))
     assert np.hypot(v[:, 0], v[:, 1]).max() <= design.tip_radius + eps + TOLERANCE
-    assert v[:, 2].max() - v[:, 2].min() == pytest.approx(design.worm_length, abs=eps)
+    assert v[:, 2].max() - v[:, 2].min() == pytest.approx(
+        design.worm_length, abs=eps + 2 * TOLERANCE
+    )
 
 
 def _boundary_samples(shape, n=300, seed=3):
