@@ -17,17 +17,16 @@ import math
 import numpy as np
 import pytest
 from cad_samples import built
-from OCP.BOPAlgo import BOPAlgo_CheckerSI
 from OCP.BRep import BRep_Tool
 from OCP.Geom import Geom_BSplineSurface
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopoDS import TopoDS
-from OCP.TopTools import TopTools_ListOfShape
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cad import trim as tr
 from rollerworm.cad import worm as cad_worm
 from rollerworm.cad import worm_faces as wf
+from rollerworm.cad.audit import self_intersects
 from rollerworm.cad.patch import orient
 from rollerworm.geometry.errors import InternalError
 from rollerworm.geometry.groove import sample_groove
@@ -119,16 +118,6 @@ def _boolean_worm(d):
     return cad_worm._worm(d, lambda z, off: cad_worm._section(d, z, off, cad_worm.SAMPLINGS[0]))
 
 
-def _self_intersections(shape) -> bool:
-    args = TopTools_ListOfShape()
-    args.Append(shape)
-    checker = BOPAlgo_CheckerSI()
-    checker.SetArguments(args)
-    checker.SetNonDestructive(True)
-    checker.Perform()
-    return checker.HasErrors()
-
-
 def _same_as_the_cut(name, self_intersection=False):
     d, model = built(name)
     worm = model.worm_solid
@@ -139,7 +128,7 @@ def _same_as_the_cut(name, self_intersection=False):
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(reference), rel=1e-6)
     assert sf.area(worm.shape) == pytest.approx(sf.area(reference), rel=1e-6)
     if self_intersection:  # 50 to 160 s a worm (OCCT intersects every pair of faces)
-        assert not _self_intersections(worm.shape)
+        assert not self_intersects(worm.shape)
     # every B-spline face of the worm lies on one of the groove's surfaces, unchanged
     groove = {}
     for z_range, offsets in d.sections():
