@@ -8,6 +8,7 @@ random-design script and the tests.
 
 from __future__ import annotations
 
+import enum
 import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -265,6 +266,65 @@ def mesh_worm(shape, tolerance: float, parallel: bool = True) -> WormMesh:
     )
 
 
+class AuditPart(enum.Enum):
+    """The B-rep measurements of :func:`audit_worm` that need nothing but the shape (and the
+    design), each of which may run on its own, in either process of ``rollerworm build``.
+
+    ``TOPOLOGY``: solids, BRepCheck validity, largest tolerance, faces; ``VOLUME``;
+    ``AREA``; ``FLANK``: the deviation from the analytic flank at random points.
+    """
+
+    TOPOLOGY = "topology"
+    VOLUME = "volume"
+    AREA = "area"
+    FLANK = "flank"
+
+
+def measure_part(
+    part: AuditPart, design: Design, shape, flank_points: int = 1000, seed: int = 0
+) -> dict[str, Any]:
+    """One part of the audit's B-rep measurements, as the fields of :class:`WormAudit` it
+    fills (serial OCCT calls only).
+
+    Args:
+        part: Which measurement.
+        design: The drive the worm was built for.
+        shape: The worm (``TopoDS_Shape``) in the worm frame S1.
+        flank_points: Random analytic points per flank (``FLANK``).
+        seed: Seed of those points (``FLANK``).
+    """
+    if part is AuditPart.TOPOLOGY:
+        return dict(
+            solids=len(sf.subshapes(shape, TopAbs_SOLID)),
+            valid=sf.is_valid(shape),
+            max_tolerance_mm=sf.max_tolerance(shape),
+            face_count=sf.face_count(shape),
+        )
+    if part is AuditPart.VOLUME:
+        return dict(volume_mm3=sf.volume(shape))
+    if part is AuditPart.AREA:
+        return dict(area_mm2=sf.area(shape))
+    pts, _ = random_flank_points(design, flank_points, seed)
+    return dict(
+        max_flank_deviation_mm=float(distances_to_faces(shape, pts).max()),
+        flank_points=len(pts),
+    )
+
+
+def audit_of(figures: dict[str, Any]) -> WormAudit:
+    """The audit of the B-rep measurements of every :class:`AuditPart` (:func:`measure_part`),
+    with the failures they show (no STEP, self-intersection or mesh check)."""
+    failures = []
+    if figures["solids"] != 1:
+        failures.append(f"{figures['solids']} solids instead of one")
+    if not figures["valid"]:
+        failures.append("BRepCheck finds the shape invalid")
+    dev = figures["max_flank_deviation_mm"]
+    if not dev <= MAX_DEVIATION_MM:
+        failures.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
+    return WormAudit(**figures, failures=tuple(failures))
+
+
 def audit_worm(
     design: Design,
     shape,
@@ -307,27 +367,13 @@ def audit_worm(
     Returns:
         The :class:`WormAudit`.
     """
-    failures = []
-    solids = len(sf.subshapes(shape, TopAbs_SOLID))
-    valid = sf.is_valid(shape)
-    if solids != 1:
-        failures.append(f"{solids} solids instead of one")
-    if not valid:
-        failures.append("BRepCheck finds the shape invalid")
-    volume, area = sf.volume(shape), sf.area(shape)
-    out: dict[str, Any] = dict(
-        solids=solids,
-        valid=valid,
-        max_tolerance_mm=sf.max_tolerance(shape),
-        volume_mm3=volume,
-        area_mm2=area,
-        face_count=sf.face_count(shape),
-    )
-    pts, _ = random_flank_points(design, flank_points, seed)
-    dev = out["max_flank_deviation_mm"] = float(distances_to_faces(shape, pts).max())
-    out["flank_points"] = len(pts)
-    if not dev <= MAX_DEVIATION_MM:
-        failures.append(f"flank deviation {dev * 1000:.3f} um > {MAX_DEVIATION_MM * 1000:g} um")
+    figures: dict[str, Any] = {}
+    for part in AuditPart:
+        figures.update(measure_part(part, design, shape, flank_points, seed))
+    audit = audit_of(figures)
+    out = dict(figures)
+    failures = list(audit.failures)
+    volume, area = audit.volume_mm3, audit.area_mm2
     if step is not False:
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp) / "worm.step" if step is True else Path(step)

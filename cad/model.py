@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry.design import Design
+from ..geometry.groove import Groove
 from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from .assembly import (
@@ -106,12 +107,18 @@ class DriveModel:
         return {"worm": worm, "wheel": bd.Compound(children=children, label="wheel")}
 
 
-def build(params_or_design: DriveParams | Design, phi1_deg: float = 0.0) -> DriveModel:
+def build(
+    params_or_design: DriveParams | Design,
+    phi1_deg: float = 0.0,
+    grooves: tuple[Groove, ...] | None = None,
+) -> DriveModel:
     """Build the worm, the wheel and their assembly.
 
     Args:
         params_or_design: User parameters (resolved here) or a resolved design.
         phi1_deg: Worm angle of the assembly, degrees.
+        grooves: The worm sections' sampled grooves, if sampled already (see
+            :func:`~rollerworm.cad.worm.build_worm`).
 
     Returns:
         The drive's solids.
@@ -120,4 +127,5 @@ def build(params_or_design: DriveParams | Design, phi1_deg: float = 0.0) -> Driv
         DesignError: Invalid parameters or a design whose solids cannot be built.
     """
     design = params_or_design if isinstance(params_or_design, Design) else resolve(params_or_design)
-    return DriveModel(design, build_worm(design), build_wheel(design), math.radians(phi1_deg))
+    worm = build_worm(design, grooves)
+    return DriveModel(design, worm, build_wheel(design), math.radians(phi1_deg))

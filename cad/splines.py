@@ -34,28 +34,22 @@ def nonzero_basis(
     n = len(knots) - k - 1
     span = np.minimum(np.maximum(np.searchsorted(knots, x, side="right") - 1, k), n - 1)
     K = knots[span[:, None] + np.arange(-k + 1, k + 1)]  # K[:, j] = knots[span - k + 1 + j]
+    x1 = x[:, None]
     rows = [np.ones((len(x), 1))]
-    for p in range(1, k + 1):
-        prev = rows[-1]
+    for p in range(1, k + 1):  # the p + 1 values of degree p from the p of degree p - 1
+        upper, lower = K[:, k : k + p], K[:, k - p : k]
+        temp = rows[-1] / (upper - lower)
         cur = np.zeros((len(x), p + 1))
-        for r in range(p):
-            upper, lower = K[:, r + k], K[:, r + k - p]
-            temp = prev[:, r] / (upper - lower)
-            cur[:, r] += (upper - x) * temp
-            cur[:, r + 1] += (x - lower) * temp
+        cur[:, :p] = (upper - x1) * temp
+        cur[:, 1:] += (x1 - lower) * temp
         rows.append(cur)
     slope = None
-    if derivative:
-        low = rows[k - 1]
+    if derivative:  # N'_j = k (N_{j-1, k-1} / d_{j-1} - N_{j, k-1} / d_j), d_j = K[j + k] - K[j]
+        d = K[:, k:] - K[:, :k]
+        term = np.divide(k * rows[k - 1], d, out=np.zeros_like(d), where=d > 0)
         slope = np.zeros((len(x), k + 1))
-        zero = np.zeros(len(x))
-        for r in range(k + 1):
-            if r > 0:
-                d = K[:, r + k - 1] - K[:, r - 1]
-                slope[:, r] += np.divide(k * low[:, r - 1], d, out=zero.copy(), where=d > 0)
-            if r < k:
-                d = K[:, r + k] - K[:, r]
-                slope[:, r] -= np.divide(k * low[:, r], d, out=zero.copy(), where=d > 0)
+        slope[:, 1:] = term
+        slope[:, :-1] -= term
     return rows[k], slope, span - k
 
 

@@ -121,9 +121,11 @@ def _blank(design: Design, z_range: tuple[float, float]):
     return sf.revolved(_meridian(design, z_range).vertices)
 
 
-def _sewn_section(design: Design, z_range, offsets):
-    """One worm section assembled from its faces (no Boolean), and the sampled groove."""
-    groove = sample_groove(design, offsets, z_range)
+def _sewn_section(design: Design, z_range, offsets, groove: Groove | None = None):
+    """One worm section assembled from its faces (no Boolean), and the sampled groove
+    (``groove``: sampled already, by :func:`~rollerworm.geometry.groove.section_grooves`)."""
+    if groove is None:
+        groove = sample_groove(design, offsets, z_range)
     solid = section_solid(groove_faces(groove), _meridian(design, z_range), design.z1)
     return solid, groove
 
@@ -186,7 +188,7 @@ SAMPLINGS = (
 )
 
 
-def build_worm(design: Design) -> WormSolid:
+def build_worm(design: Design, grooves: tuple[Groove, ...] | None = None) -> WormSolid:
     """Build the worm solid of a design.
 
     Each section is assembled from its faces (:func:`rollerworm.cad.worm_faces.section_solid`:
@@ -199,6 +201,9 @@ def build_worm(design: Design) -> WormSolid:
 
     Args:
         design: A resolved drive.
+        grooves: The sections' sampled grooves, if sampled already
+            (:func:`~rollerworm.geometry.groove.section_grooves` of ``design``, e.g. in another
+            process); sampled here when ``None``.
 
     Returns:
         The worm as one valid solid with its construction figures.
@@ -209,11 +214,20 @@ def build_worm(design: Design) -> WormSolid:
         InternalError: Neither the faces nor any sampling of the cut gave one valid solid.
     """
     failed: list[str] = []
-    ways = [("assembled from its faces", lambda z, off: _sewn_section(design, z, off))]
+    if grooves is not None and len(grooves) != len(design.sections()):
+        raise ValueError(
+            f"grooves holds {len(grooves)} grooves for {len(design.sections())} sections"
+        )
+    ways = [
+        (
+            "assembled from its faces",
+            lambda i, z, off: _sewn_section(design, z, off, grooves[i] if grooves else None),
+        )
+    ]
     ways += [
         (
             f"Boolean cut of the blank by the groove ({sampling.describe()})",
-            lambda z, off, sampling=sampling: _section(design, z, off, sampling),
+            lambda i, z, off, sampling=sampling: _section(design, z, off, sampling),
         )
         for sampling in SAMPLINGS
     ]
@@ -252,9 +266,9 @@ def _joins(design: Design) -> str:
 
 
 def _worm(design: Design, make_section) -> WormSolid:
-    """The worm from its sections (``make_section(z_range, offsets) -> (solid, groove)``):
-    one section, or two joined by the neck; then the bore feature cut."""
-    sections = [make_section(z, off) for z, off in design.sections()]
+    """The worm from its sections (``make_section(index, z_range, offsets) -> (solid,
+    groove)``): one section, or two joined by the neck; then the bore feature cut."""
+    sections = [make_section(i, z, off) for i, (z, off) in enumerate(design.sections())]
     grooves = tuple(g for _, g in sections)
     half = design.worm_length / 2
     bottom = min(g.bottom_min_radius((-half, half)) for g in grooves)

@@ -13,6 +13,7 @@ section 15.
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import numpy as np
 from OCP.BRep import BRep_Tool
@@ -31,6 +32,9 @@ from OCP.TopoDS import TopoDS
 
 from ..geometry.errors import InternalError
 from ..geometry.meridian import FaceKind, Meridian
+from ..parallel import fork
+from ..parallel.blas import one_blas_thread
+from ..parallel.processes import processes_wanted
 from . import arrangement as ar
 from . import surfaces as sf
 from . import trim as tr
@@ -169,6 +173,28 @@ def trimmed_face(surface, ring) -> object:
     return _face(surface, edges)
 
 
+def _trim_each(patches: list[Patch], m: Meridian) -> list[tr.Trim]:
+    """The trim of each patch inside the blank of meridian ``m``."""
+    return [tr.trim(p, m, p.poles.shape[0], p.poles.shape[1]) for p in patches]
+
+
+def _trims(patches: list[Patch], m: Meridian) -> list[tr.Trim]:
+    """:func:`_trim_each`, on two processes where the caller allows it
+    (:func:`~rollerworm.parallel.processes.processes_wanted`): a forked child trims every
+    second patch (numpy and contourpy only, no OCCT call), 40 % of the sample worm's time."""
+    if processes_wanted() < 2 or len(patches) < 4:
+        return _trim_each(patches, m)
+    with one_blas_thread():
+        child = fork.start(partial(_trim_each, patches[1::2], m))
+        try:
+            mine = _trim_each(patches[0::2], m)
+        finally:
+            theirs = child.join()
+    out = [*mine, *theirs]
+    out[0::2], out[1::2] = mine, theirs
+    return out
+
+
 def section_solid(faces: list, m: Meridian, starts: int):
     """One worm section: the blank of meridian ``m`` less the grooves of every start.
 
@@ -185,7 +211,7 @@ def section_solid(faces: list, m: Meridian, starts: int):
     """
     patches = [patch_of(f) for f in faces]
     signs = orient(patches)
-    trims = [tr.trim(p, m, p.poles.shape[0], p.poles.shape[1]) for p in patches]
+    trims = _trims(patches, m)
     blank = _Blank(m)
     out = []
     runs: dict[int, list[ar.TrimCurve]] = {i: [] for i in range(len(m))}

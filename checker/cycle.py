@@ -588,14 +588,16 @@ def _cycle(
         # the steps are independent: a forked child takes every second one (numpy and
         # manifold3d only, which work in a child); the parent shows the progress of its half
         from ..parallel import fork
+        from ..parallel.blas import one_blas_thread
 
-        child = fork.start(functools.partial(run, np.arange(1, steps, 2), False))
-        try:
-            mine = run(np.arange(0, steps, 2), progress)
-        except BaseException:
-            child.discard()
-            raise
-        theirs = child.join()
+        with one_blas_thread():
+            child = fork.start(functools.partial(run, np.arange(1, steps, 2), False))
+            try:
+                mine = run(np.arange(0, steps, 2), progress)
+            except BaseException:
+                child.discard()
+                raise
+            theirs = child.join()
         f = {key: np.empty((steps,) + mine[key].shape[1:], mine[key].dtype) for key in mine}
         for key in f:
             f[key][0::2], f[key][1::2] = mine[key], theirs[key]

@@ -187,6 +187,16 @@ def cap_grid(a_col: np.ndarray, b_col: np.ndarray, bottom_col: np.ndarray) -> np
     return ruled + (1 - t) * (bottom_col[:, None] - ruled[:, :1])
 
 
+def section_grooves(design: Design) -> tuple[Groove, ...]:
+    """The sampled groove of each worm section (:meth:`Design.sections`, each with its flank
+    offsets), as the B-rep worm is built from them (:func:`rollerworm.cad.worm.build_worm`).
+
+    Pure numpy: ``rollerworm build`` samples them in the child that resolves the design, while
+    its own process loads OCP.
+    """
+    return tuple(sample_groove(design, offsets, z_range) for z_range, offsets in design.sections())
+
+
 @functools.lru_cache(maxsize=16)
 def groove_bottom_min_radius(design: Design) -> float:
     """Smallest radius of the sampled groove bottom inside the worm length, mm.
@@ -195,10 +205,7 @@ def groove_bottom_min_radius(design: Design) -> float:
     as the B-rep worm's grooves are sampled (:func:`sample_groove`). Cached per design.
     """
     half = design.worm_length / 2
-    return min(
-        sample_groove(design, offsets, z_range).bottom_min_radius((-half, half))
-        for z_range, offsets in design.sections()
-    )
+    return min(g.bottom_min_radius((-half, half)) for g in section_grooves(design))
 
 
 def split_neck_radius(design: Design, bottom_min_radius: float | None = None) -> float:

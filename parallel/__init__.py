@@ -1,2 +1,3 @@
-"""Work on the second core (standard library only, below every other layer): a forked child
-process (:mod:`.fork`) and how many processes a piece of work may use (:mod:`.processes`)."""
+"""Work on the second core (standard library and threadpoolctl, below every other layer): a
+forked child process (:mod:`.fork`), how many processes a piece of work may use
+(:mod:`.processes`) and one BLAS thread per process while two run (:mod:`.blas`)."""

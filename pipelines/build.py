@@ -24,8 +24,9 @@ triangulation (:func:`rollerworm.cad.audit.mesh_worm`) is what the audit checks 
 STL, 3MF and GLB files hold, the wheel's meshes serve all three formats too (the preview alone
 draws its own coarse meshes). A forked child process audits the worm's B-rep, draws the
 preview and writes the STEP files while this one meshes the parts and writes the mesh files
-(:mod:`rollerworm.parallel.fork`; the design rules run in a child too, while this process loads
-OCP). Every file is written atomically and
+(:mod:`rollerworm.parallel.fork`; the design rules and the worm's grooves run in a child too,
+while this process loads OCP; BLAS keeps to one thread per process,
+:mod:`rollerworm.parallel.blas`). Every file is written atomically and
 ``report.json`` last, so a folder without it is not a finished build. A file that cannot be
 written completely (full disk, I/O error) raises :class:`~rollerworm.export.atomic.OutputError`
 after every file of the build is removed from ``out``: no file is left under a final name.
@@ -52,10 +53,12 @@ from ..export.png import png_of_rgb, write_png
 from ..export.step import write_assembly, write_step_shape
 from ..export.stl import write_stl
 from ..export.threemf import write_3mf
+from ..geometry.groove import section_grooves
 from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from ..geometry.summary import describe
 from ..parallel import fork
+from ..parallel.blas import one_blas_thread
 from .print_layout import on_plate
 
 if TYPE_CHECKING:  # OCP loads only once the design rules run (write_build)
@@ -127,21 +130,38 @@ def write_build(
         if progress:
             progress(name)
 
-    job = fork.start(partial(resolve, params))  # the design rules run on the other core
-    from ..cad.model import build  # while OCP loads here
+    with one_blas_thread():
+        # the design rules and the worm's grooves (numpy) on the other core, while OCP loads
+        job = fork.start(partial(_design_and_grooves, params))
+        from ..cad.model import build
 
-    design = job.join()
-    done("design")
-    summary = fork.start(partial(describe, design))  # the report's summary, meanwhile
-    try:
-        model = build(design, phi1_deg)
-        done("worm_and_wheel")
-        with locked_dir(out, "rollerworm.pipelines.build.write_build"):
-            return _write(
-                model, summary, out, phi1_deg, stl_tolerance, formats, timings, t0, done, progress
-            )
-    finally:
-        summary.discard()  # reaps the child when the build failed before it was needed
+        design, grooves = job.join()
+        done("design")
+        summary = fork.start(partial(describe, design))  # the report's summary, meanwhile
+        try:
+            model = build(design, phi1_deg, grooves)
+            done("worm_and_wheel")
+            with locked_dir(out, "rollerworm.pipelines.build.write_build"):
+                return _write(
+                    model,
+                    summary,
+                    out,
+                    phi1_deg,
+                    stl_tolerance,
+                    formats,
+                    timings,
+                    t0,
+                    done,
+                    progress,
+                )
+        finally:
+            summary.discard()  # reaps the child when the build failed before it was needed
+
+
+def _design_and_grooves(params: DriveParams):
+    """The resolved design and its worm sections' sampled grooves (numpy only)."""
+    design = resolve(params)
+    return design, section_grooves(design)
 
 
 def _write(
@@ -166,6 +186,8 @@ def _write(
     if progress:
         progress("wheel")
     names = build_files(formats)
+    from ..cad.audit import AuditPart, audit_of
+
     try:
         tasks = _shared_tasks(out, model, phi1_deg, formats)
         queue = fork.task_queue(len(tasks))
@@ -186,7 +208,8 @@ def _write(
                 timings[f"{name}_s"] = round(seconds.get(name, 0) + side_seconds.get(name, 0), 3)
                 if progress:
                     progress(name)
-        audit, figures = results["checks"]
+        audit = audit_of({k: v for p in AuditPart for k, v in results[p.value].items()})
+        figures = _report_figures(audit, model, results["wheel"])
         if mesh_figures.mesh is not None:
             audit = audit.with_mesh(mesh_figures.mesh)
         figures["worm_audit"] = audit.figures()
@@ -220,47 +243,71 @@ def _release_freed_memory() -> None:
     trim(0)
 
 
-def _shared_tasks(out: Path, model, phi1_deg: float, formats) -> list[tuple[str, Callable]]:
-    """The work either process of :func:`_write` may run, as ``(stage name, work)``, longest
-    first: the B-rep audit (its result: :func:`_brep_figures`) and, with ``"step"`` in
-    ``formats``, the worm's and the wheel's STEP files. Serial OCCT calls only (the child may
-    run any of them). ``assembly.step`` is the child's alone (:func:`_side_branch`): written
-    here, after the meshes, it raised this process's peak memory by 18 MiB."""
-    tasks: list[tuple[str, Callable]] = [
-        ("checks", partial(_brep_figures, model.design, model, phi1_deg))
+@dataclass(frozen=True)
+class Task:
+    """One piece of the work either process of :func:`_write` may run.
+
+    Attributes:
+        stage: The stage its seconds count to (``checks``, ``step``).
+        key: Its result's key (unique).
+        work: The work (serial OCCT calls only: the child may run it).
+    """
+
+    stage: str
+    key: str
+    work: Callable[[], Any]
+
+
+def _shared_tasks(out: Path, model, phi1_deg: float, formats) -> list[Task]:
+    """The work either process of :func:`_write` may run, longest first: the parts of the
+    worm's B-rep audit (:class:`~rollerworm.cad.audit.AuditPart`, 0.05 to 0.5 s each on the
+    sample), the wheel's figures and, with ``"step"`` in ``formats``, the worm's and the
+    wheel's STEP files. In pieces, so the two processes finish within a piece of each other.
+    ``assembly.step`` is the child's alone (:func:`_side_branch`): written here, after the
+    meshes, it raised this process's peak memory by 18 MiB."""
+    from ..cad.audit import AuditPart, measure_part
+
+    shape = model.worm_solid.shape
+
+    def audit(part: AuditPart) -> Task:
+        work = partial(measure_part, part, model.design, shape, DEVIATION_POINTS)
+        return Task("checks", part.value, work)
+
+    tasks = [audit(AuditPart.VOLUME), audit(AuditPart.FLANK)]
+    if "step" in formats:
+        tasks.append(
+            Task("step", "worm.step", partial(write_step_shape, out / "worm.step", shape, "worm"))
+        )
+    tasks += [
+        audit(AuditPart.AREA),
+        Task("checks", "wheel", partial(_wheel_figures, model, phi1_deg)),
     ]
     if "step" in formats:
-        tasks += [
-            ("step", partial(write_step_shape, out / "worm.step", model.worm_solid.shape, "worm")),
-            ("step", partial(write_assembly, out / "wheel.step", model.wheel_tree)),
-        ]
-    return tasks
+        tasks.append(
+            Task(
+                "step", "wheel.step", partial(write_assembly, out / "wheel.step", model.wheel_tree)
+            )
+        )
+    return tasks + [audit(AuditPart.TOPOLOGY)]
 
 
-def _run_claimed(queue: fork.TaskQueue, tasks) -> tuple[dict, dict[str, float]]:
-    """Run the tasks this process claims from ``queue`` until none is left: ``(results,
-    seconds)`` by stage name (seconds summed over a stage's tasks; ``seconds["claimed"]``:
-    how many tasks ran here)."""
+def _run_claimed(queue: fork.TaskQueue, tasks: list[Task]) -> tuple[dict, dict[str, float]]:
+    """Run the tasks this process claims from ``queue`` until none is left: ``(results by
+    task key, seconds by stage)`` (``seconds["claimed"]``: how many tasks ran here)."""
     results: dict[str, Any] = {}
     seconds = {"claimed": 0.0}
     while (k := queue.claim()) is not None:
-        name, work = tasks[k]
+        task = tasks[k]
         start = time.perf_counter()
-        results[name] = work()
-        seconds[name] = seconds.get(name, 0.0) + time.perf_counter() - start
+        results[task.key] = task.work()
+        seconds[task.stage] = seconds.get(task.stage, 0.0) + time.perf_counter() - start
         seconds["claimed"] += 1
     return results, seconds
 
 
-def _brep_figures(design, model, phi1_deg: float):
-    """The worm's B-rep audit and the solids' figures of ``report.json``: ``(audit, figures)``;
-    the audit without its mesh checks (serial OCCT calls only: it runs in the child)."""
-    from ..cad import surfaces as sf
-    from ..cad.audit import audit_worm
-
-    parts = model.wheel_parts
-    audit = audit_worm(design, model.worm_solid.shape, flank_points=DEVIATION_POINTS)
-    return audit, {
+def _report_figures(audit, model, wheel: dict) -> dict:
+    """The solids' figures of ``report.json`` from the worm's audit and the wheel's figures."""
+    return {
         "worm_volume_mm3": audit.volume_mm3,
         "worm_face_count": audit.face_count,
         "worm_valid": audit.valid,
@@ -270,6 +317,16 @@ def _brep_figures(design, model, phi1_deg: float):
         "worm_construction": model.worm_solid.construction,
         "max_flank_deviation_mm": audit.max_flank_deviation_mm,
         "max_flank_deviation_points": audit.flank_points,
+        **wheel,
+    }
+
+
+def _wheel_figures(model, phi1_deg: float) -> dict:
+    """The wheel's and the assembly's figures of ``report.json``."""
+    from ..cad import surfaces as sf
+
+    parts, design = model.wheel_parts, model.design
+    return {
         "wheel_disk_volume_mm3": sf.volume(parts.disk),
         "roller_volume_mm3": sf.volume(parts.rollers[0]),
         "pin_volume_mm3": sf.volume(parts.pins[0]),

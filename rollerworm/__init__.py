@@ -15,10 +15,11 @@ in here (``rollerworm/geometry -> ../geometry``), each importing only from the o
     pipelines    (each command's work and the files it writes: build, check, tca, load ...)
     cli          (argument parsing and printing, one module per command)
 
-Below them all, ``parallel`` (standard library only) runs independent work in a forked child.
+Below them all, ``parallel`` (standard library and threadpoolctl) runs independent work in a
+forked child.
 
-The numpy layers are imported here; CAD, the checker and the exploration load on first use, so
-``import rollerworm`` stays light::
+Every public name loads on first use (the CAD, the checker and the exploration only then load
+OCP, manifold3d or dask), so ``import rollerworm`` stays light::
 
     import rollerworm
     params = rollerworm.load_params("samples/paper-a75-z20.toml", ["roller_radius=7.5"])
@@ -29,29 +30,62 @@ The numpy layers are imported here; CAD, the checker and the exploration load on
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from .contact.errors import AssemblyErrors
-from .contact.tca import TcaResult, tca
-from .geometry.design import Design
-from .geometry.envelope import Envelope
 from .geometry.errors import ArgumentError, DesignError, InternalError, RollerwormError
-from .geometry.params import DriveParams, load_params, params_from_mapping
-from .geometry.rules import resolve
-from .geometry.summary import describe
-from .load.analysis import LoadResult, load_analysis
-from .machining.options import CuttingOptions
-from .machining.toolpath import Toolpath
-from .machining.toolpath import plan as plan_machining
+
+if TYPE_CHECKING:  # the names below load on first use (__getattr__)
+    from .cad.model import DriveModel, build
+    from .checker.cycle import CheckResult, check
+    from .contact.errors import AssemblyErrors
+    from .contact.tca import TcaResult, tca
+    from .geometry.design import Design
+    from .geometry.envelope import Envelope
+    from .geometry.params import DriveParams, load_params, params_from_mapping
+    from .geometry.rules import resolve
+    from .geometry.summary import describe
+    from .load.analysis import LoadResult, load_analysis
+    from .machining.options import CuttingOptions
+    from .machining.toolpath import Toolpath
+    from .machining.toolpath import plan as plan_machining
+    from .pipelines.explore import explore
 
 __version__ = "0.1.0"
 
-_LAZY = ("build", "DriveModel", "check", "CheckResult", "explore")
-"""Public names of the CAD, check and exploration layers, imported on first access."""
+_NUMPY_NAMES = {
+    "AssemblyErrors": ("contact.errors", "AssemblyErrors"),
+    "TcaResult": ("contact.tca", "TcaResult"),
+    "tca": ("contact.tca", "tca"),
+    "Design": ("geometry.design", "Design"),
+    "Envelope": ("geometry.envelope", "Envelope"),
+    "DriveParams": ("geometry.params", "DriveParams"),
+    "load_params": ("geometry.params", "load_params"),
+    "params_from_mapping": ("geometry.params", "params_from_mapping"),
+    "resolve": ("geometry.rules", "resolve"),
+    "describe": ("geometry.summary", "describe"),
+    "LoadResult": ("load.analysis", "LoadResult"),
+    "load_analysis": ("load.analysis", "load_analysis"),
+    "CuttingOptions": ("machining.options", "CuttingOptions"),
+    "Toolpath": ("machining.toolpath", "Toolpath"),
+    "plan_machining": ("machining.toolpath", "plan"),
+}
+"""Public names of the numpy layers: (module, name), imported on first access, so a command
+that needs none of them (``rollerworm build`` starts its design rules in a child at once)
+does not wait for them (0.2 s)."""
+
+_LAZY = {
+    "build": ("cad.model", "build"),
+    "DriveModel": ("cad.model", "DriveModel"),
+    "check": ("checker.cycle", "check"),
+    "CheckResult": ("checker.cycle", "CheckResult"),
+    "explore": ("pipelines.explore", "explore"),
+}
+"""Public names of the CAD, check and exploration layers, imported on first access (after
+checking the installed OCP)."""
 
 __all__ = [
-    "AssemblyErrors",
     "ArgumentError",
+    "AssemblyErrors",
     "CuttingOptions",
     "Design",
     "DesignError",
@@ -69,32 +103,70 @@ __all__ = [
     "plan_machining",
     "resolve",
     "tca",
-    *_LAZY,
+    "build",
+    "DriveModel",
+    "check",
+    "CheckResult",
+    "explore",
 ]
 
 
-def __getattr__(name: str) -> Any:
-    """Load the CAD, check and exploration entry points on first use (after checking the
-    installed OCP)."""
-    if name not in _LAZY:
-        raise AttributeError(f"module 'rollerworm' has no attribute {name!r}")
+def _modules() -> dict[str, Any]:
+    """The modules of the numpy layers' public names, by their names in :data:`_NUMPY_NAMES`."""
+    from .contact import errors, tca
+    from .geometry import design, envelope, params, rules, summary
+    from .load import analysis
+    from .machining import options, toolpath
+
+    return {
+        "contact.errors": errors,
+        "contact.tca": tca,
+        "geometry.design": design,
+        "geometry.envelope": envelope,
+        "geometry.params": params,
+        "geometry.rules": rules,
+        "geometry.summary": summary,
+        "load.analysis": analysis,
+        "machining.options": options,
+        "machining.toolpath": toolpath,
+    }
+
+
+def _cad_module(module: str) -> Any:
+    """The module of a CAD, check or exploration entry point in :data:`_LAZY` (after
+    checking the installed OCP); only that one loads (the check loads manifold3d, the
+    exploration dask)."""
     from .cad.environment import ocp_problem
 
     problem = ocp_problem()
     if problem:
         raise ImportError(f"rollerworm: {problem}")
-    if name in ("build", "DriveModel"):
+    if module == "cad.model":
         from .cad import model
 
-        return getattr(model, name)
-    if name in ("check", "CheckResult"):
+        return model
+    if module == "checker.cycle":
         from .checker import cycle
 
-        return getattr(cycle, name)
-    from .pipelines.explore import explore
+        return cycle
+    from .pipelines import explore
 
     return explore
 
 
+def __getattr__(name: str) -> Any:
+    """Load a public name on first use."""
+    if name in _NUMPY_NAMES:
+        module, attribute = _NUMPY_NAMES[name]
+        value = getattr(_modules()[module], attribute)
+    elif name in _LAZY:
+        module, attribute = _LAZY[name]
+        value = getattr(_cad_module(module), attribute)
+    else:
+        raise AttributeError(f"module 'rollerworm' has no attribute {name!r}")
+    globals()[name] = value  # found directly from now on
+    return value
+
+
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_LAZY))
+    return sorted(set(globals()) | set(_NUMPY_NAMES) | set(_LAZY))

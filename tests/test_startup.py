@@ -78,3 +78,29 @@ def test_the_lazy_api_names_still_load_cad_on_use():
 def test_help_info_and_bad_input_exit_without_cad_packages(argv, code, tmp_path):
     result = _probe([a.replace("{tmp}", str(tmp_path / "out")) for a in argv])
     assert result == {"code": code, "heavy": []}
+
+
+@pytest.mark.parametrize("module", ["rollerworm.pipelines.build", "rollerworm.pipelines.check"])
+def test_the_pipelines_load_ocp_only_once_they_run(module):
+    # ``build`` and ``check`` start their design rules in a child while this process loads
+    # OCP: imported before, OCP would put its second on the critical path
+    code = f"import sys, {module}; print('OCP' in sys.modules)"
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
+    assert out.strip() == "False"
+
+
+def test_every_public_name_loads_and_is_listed():
+    import rollerworm
+
+    names = set(rollerworm.__all__)
+    assert names == set(rollerworm._NUMPY_NAMES) | set(rollerworm._LAZY) | {
+        "ArgumentError",
+        "DesignError",
+        "InternalError",
+        "RollerwormError",
+    }
+    for name in sorted(names):
+        assert getattr(rollerworm, name) is not None, name
+    assert rollerworm.plan_machining.__name__ == "plan"

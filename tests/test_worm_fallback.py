@@ -26,7 +26,7 @@ def family(length: float):
 
 
 def _cut(design, sampling):
-    return cad_worm._worm(design, lambda z, off: cad_worm._section(design, z, off, sampling))
+    return cad_worm._worm(design, lambda i, z, off: cad_worm._section(design, z, off, sampling))
 
 
 @pytest.mark.proof
