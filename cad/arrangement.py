@@ -22,13 +22,14 @@ import numpy as np
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
 from ..geometry.meridian import FaceKind, Meridian
+from ..geometry.point_ids import PointIds
 from .trim import CUTS
 
 
 class CurveKind(enum.Enum):
     """What a curve of the arrangement is."""
 
-    RUN = "run"  # a trim run of a groove face
+    RUN = "trim curve"  # a trim run of a groove face
     LINE = (
         "line"  # a straight line in the 2D coordinates: a cut line or a circle of a revolved face
     )
@@ -72,10 +73,6 @@ class Piece:
     holds_axis: bool
 
 
-def _key(p: FloatArray, scale: FloatArray) -> tuple[float, float]:
-    return (round(float(p[0] * scale[0]), 6), round(float(p[1] * scale[1]), 6))
-
-
 def faces(
     curves: list[Curve], scale: FloatArray
 ) -> list[tuple[list[tuple[int, bool]], FloatArray]]:
@@ -91,11 +88,23 @@ def faces(
     Raises:
         InternalError: The walk does not close (curves that cross or a dangling end).
     """
-    leaving: dict[tuple[float, float], list[tuple[float, int, bool]]] = {}
+    crossing = _crossing(curves, scale)
+    if crossing is not None:
+        a, b, at = crossing
+        x, y = at / scale
+        what = sorted({curves[a].kind.value, curves[b].kind.value})
+        raise InternalError(
+            f"{' and '.join(what) if len(what) > 1 else 'two ' + what[0] + 's'} cross near "
+            f"({x:.3f}, {y:.3f})"
+        )
+    nodes = PointIds(1e-6)
+    ends = [(nodes.id(c.pts[0] * scale), nodes.id(c.pts[-1] * scale)) for c in curves]
+    leaving: dict[int, list[tuple[float, int, bool]]] = {}
     for ci, c in enumerate(curves):
         for fwd, p0, p1 in ((True, c.pts[0], c.pts[1]), (False, c.pts[-1], c.pts[-2])):
             d = (p1 - p0) * scale
-            leaving.setdefault(_key(p0, scale), []).append((math.atan2(d[1], d[0]), ci, fwd))
+            node = ends[ci][0 if fwd else 1]
+            leaving.setdefault(node, []).append((math.atan2(d[1], d[0]), ci, fwd))
     for lst in leaving.values():
         lst.sort()
     used: set[tuple[int, bool]] = set()
@@ -107,8 +116,7 @@ def faces(
             while h not in used:
                 used.add(h)
                 face.append(h)
-                c = curves[h[0]]
-                at = leaving[_key(c.pts[-1] if h[1] else c.pts[0], scale)]
+                at = leaving[ends[h[0]][1 if h[1] else 0]]
                 back = next(i for i, (_, cj, fj) in enumerate(at) if cj == h[0] and fj != h[1])
                 _, cn, fn = at[back - 1]  # the next half-edge clockwise from the way back
                 h = (cn, fn)
@@ -122,6 +130,56 @@ def faces(
             if area > 0:
                 out.append((face, poly))
     return out
+
+
+def _crossing(
+    curves: list[Curve], scale: FloatArray, tol: float = 1e-6
+) -> tuple[int, int, FloatArray] | None:
+    """The first pair of curves whose polylines cross (the scaled 2D coordinates) and a point
+    of the crossing (scaled), or ``None``.
+
+    Segments with an end within ``tol`` of the other's end (curves meeting at a node) are not
+    tested; elsewhere a crossing is a strict change of side both ways. A groove shell that
+    intersects itself (near a worm end, its bottom across a flank: the three-start left-hand
+    worm a = 131.174, Z2 = 32, R = 9.774) gives trim curves that cross; its faces cannot be
+    sewn into the worm without cutting them along that intersection, which is the Boolean's work.
+    """
+    pts = [c.pts * scale for c in curves]
+    lo = np.array([p.min(0) for p in pts])
+    hi = np.array([p.max(0) for p in pts])
+    for a in range(len(curves)):
+        for b in range(a + 1, len(curves)):
+            if np.any(lo[a] > hi[b] + tol) or np.any(lo[b] > hi[a] + tol):
+                continue
+            at = _polylines_cross(pts[a], pts[b], tol)
+            if at is not None:
+                return a, b, at
+    return None
+
+
+def _polylines_cross(p: FloatArray, q: FloatArray, tol: float) -> FloatArray | None:
+    """The middle of a segment of polyline ``p`` that crosses one of ``q``, or ``None`` (see
+    :func:`_crossing`)."""
+    p0, p1 = p[:-1, None, :], p[1:, None, :]
+    q0, q1 = q[None, :-1, :], q[None, 1:, :]
+
+    def side(a, b, c):  # sign of the turn a -> b -> c
+        return (b[..., 0] - a[..., 0]) * (c[..., 1] - a[..., 1]) - (b[..., 1] - a[..., 1]) * (
+            c[..., 0] - a[..., 0]
+        )
+
+    cross = (side(p0, p1, q0) * side(p0, p1, q1) < 0) & (side(q0, q1, p0) * side(q0, q1, p1) < 0)
+    if not cross.any():
+        return None
+    touching = np.zeros(cross.shape, bool)
+    for u in (p0, p1):
+        for v in (q0, q1):
+            touching |= np.max(np.abs(u - v), axis=-1) <= tol
+    found = np.argwhere(cross & ~touching)
+    if not len(found):
+        return None
+    i = found[0, 0]
+    return 0.5 * (p[i] + p[i + 1])
 
 
 def _is_land(m: Meridian, i: int, curves: list[Curve], face: list[tuple[int, bool]]) -> bool:
@@ -197,15 +255,16 @@ def _classified(m: Meridian, i: int, curves: list[Curve], found: list) -> list[b
     (:func:`_is_land`); one without (a stretch wholly in a groove or wholly land, e.g. the half
     of a chamfer cone that a wide groove covers) takes the class of a neighbour across a cut
     line, which no groove boundary follows; lines theta = CUTS[0] and CUTS[0] + 2 pi are one."""
-    by_segment: dict[tuple, list[int]] = {}
+    by_segment: dict[frozenset[int], list[int]] = {}
+    ends = PointIds(1e-9)
     for k, face in enumerate(found):
         for ci, _ in face:
             c = curves[ci]
             if c.kind is CurveKind.LINE and abs(c.pts[0, 0] - c.pts[-1, 0]) < 1e-12:
                 theta = float(np.mod(c.pts[0, 0] - CUTS[0], 2 * math.pi))
                 theta = 0.0 if min(theta, 2 * math.pi - theta) < 1e-9 else theta
-                w = sorted((round(float(c.pts[0, 1]), 9), round(float(c.pts[-1, 1]), 9)))
-                by_segment.setdefault((round(theta, 9), *w), []).append(k)
+                segment = frozenset(ends.id(np.array([theta, w])) for w in c.pts[[0, -1], 1])
+                by_segment.setdefault(segment, []).append(k)
     neighbours: dict[int, set[int]] = {k: set() for k in range(len(found))}
     for ks in by_segment.values():
         for a in ks:
@@ -269,6 +328,17 @@ def pieces_of(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
     kind = m.kind(i)
     if kind is FaceKind.AXIS:
         return []
-    if kind is FaceKind.PLANE:
-        return plane_pieces(m, i, runs)
-    return revolved_pieces(m, i, runs)
+    try:
+        if kind is FaceKind.PLANE:
+            return plane_pieces(m, i, runs)
+        return revolved_pieces(m, i, runs)
+    except InternalError as exc:
+        (ra, za), (rb, zb) = m.edge(i)
+        where = f"z = {za:.3f} mm" if kind is FaceKind.PLANE else f"r = {ra:g}-{rb:g} mm"
+        coords = "(x, y)" if kind is FaceKind.PLANE else "(theta, z)"
+        raise InternalError(
+            f"on the blank's {kind.value} at {where}, {exc} in {coords}: the sampled groove "
+            "intersects itself there"
+            if "cross near" in str(exc)
+            else f"on the blank's {kind.value} at {where}: {exc}"
+        ) from exc

@@ -15,6 +15,7 @@ import numpy as np
 
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
+from ..geometry.point_ids import PointIds
 from .splines import basis, nonzero_basis
 
 
@@ -120,14 +121,15 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
     Raises:
         InternalError: The patches do not form one connected, orientable closed surface.
     """
-    sides: dict[tuple, list[tuple[int, FloatArray]]] = {}
+    sides: dict[tuple[int, frozenset[int]], list[tuple[int, FloatArray]]] = {}
+    ids = PointIds(1e-5)  # mm: the sides' points agree to round-off, distinct ones are far apart
     for j, p in enumerate(patches):
         for ss, tt in _side_paths(p).values():
             pts = p.points(ss, tt)
             if np.linalg.norm(pts[0] - pts[2]) < 1e-9:
                 continue  # a collapsed side
-            ends = frozenset((tuple(np.round(pts[0], 5)), tuple(np.round(pts[2], 5))))
-            sides.setdefault((tuple(np.round(pts[1], 5)), ends), []).append((j, pts[0]))
+            key = (ids.id(pts[1]), frozenset((ids.id(pts[0]), ids.id(pts[2]))))
+            sides.setdefault(key, []).append((j, pts[0]))
     links: dict[int, list[tuple[int, float]]] = {j: [] for j in range(len(patches))}
     for found in sides.values():
         if len(found) == 1:

@@ -70,3 +70,12 @@ def sample(request):
     """(name, design, model) for every sample drive."""
     design, model = built(request.param)
     return request.param, design, model
+
+
+def boolean_worm(design, sampling=None):
+    """The worm made the fallback's way: each section the blank cut by its groove (Boolean),
+    with ``sampling`` (default: the first of ``cad/worm.SAMPLINGS``)."""
+    from rollerworm.cad import worm as cad_worm
+
+    way = cad_worm.SAMPLINGS[0] if sampling is None else sampling
+    return cad_worm._worm(design, lambda i, z, off: cad_worm._section(design, z, off, way))

@@ -323,12 +323,15 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     ((z_range, offsets),) = design.sections()
     cut = cw._section(design, z_range, offsets, cw.SAMPLINGS[0])[0]
     assert is_valid(cut) and sf.face_count(cut) == 59
-    # the sewn worm of this design is refused by BRepCheck (not yet understood, docs/model.md
-    # section 15), so the build falls back to that cut and says so
+    # this design's sampled groove intersects itself near the worm end (its bottom crosses
+    # flank B on the end plane, docs/model.md section 15): its faces cannot be sewn without
+    # that intersection's cut, so the build falls back to the Boolean and says where
     worm = build_worm(design)
     assert worm.construction == (
         "Boolean cut of the blank by the groove (groove continued 0.5 deg, 25 columns), "
-        "after assembled from its faces: the solid is not valid (BRepCheck)"
+        "after assembled from its faces: on the blank's plane at z = 18.992 mm, two trim "
+        "curves cross near (10.104, 14.712) in (x, y): the sampled groove intersects itself "
+        "there"
     )
     shape = worm.shape
     assert is_valid(shape)

@@ -16,7 +16,7 @@ import math
 
 import numpy as np
 import pytest
-from cad_samples import built
+from cad_samples import boolean_worm, built
 from OCP.BRep import BRep_Tool
 from OCP.Geom import Geom_BSplineSurface
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
@@ -114,17 +114,13 @@ def test_a_square_inside_the_blank_is_kept_whole_and_one_outside_is_dropped():
     assert not away.whole and not away.rings
 
 
-def _boolean_worm(d):
-    return cad_worm._worm(d, lambda z, off: cad_worm._section(d, z, off, cad_worm.SAMPLINGS[0]))
-
-
 def _same_as_the_cut(name, self_intersection=False):
     d, model = built(name)
     worm = model.worm_solid
     assert worm.construction.startswith("assembled from its faces")
     assert "Boolean cut of the blank" not in worm.construction
     assert sf.is_valid(worm.shape)
-    reference = _boolean_worm(d).shape
+    reference = boolean_worm(d).shape
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(reference), rel=1e-6)
     assert sf.area(worm.shape) == pytest.approx(sf.area(reference), rel=1e-6)
     if self_intersection:  # 50 to 160 s a worm (OCCT intersects every pair of faces)

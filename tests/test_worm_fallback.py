@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from cad_samples import boolean_worm
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cad import worm as cad_worm
@@ -25,21 +26,17 @@ def family(length: float):
     return resolve(load_params("samples/paper-a75-z20.toml", FAMILY + [f"worm_length={length}"]))
 
 
-def _cut(design, sampling):
-    return cad_worm._worm(design, lambda i, z, off: cad_worm._section(design, z, off, sampling))
-
-
 @pytest.mark.proof
 @pytest.mark.parametrize("length", [15.4])
 def test_the_family_that_came_out_empty_builds_and_passes_the_audit(length):
     design = family(length)
     with pytest.raises(InternalError, match="0 solids instead of one"):
-        _cut(design, cad_worm.SAMPLINGS[0])  # the Boolean's failure
+        boolean_worm(design, cad_worm.SAMPLINGS[0])  # the Boolean's failure
     worm = cad_worm.build_worm(design)
     assert worm.construction == "assembled from its faces"
     # the sewn worm is the cut that works (the second sampling): same volume within 1e-6
     assert sf.volume(worm.shape) == pytest.approx(
-        sf.volume(_cut(design, cad_worm.SAMPLINGS[1]).shape), rel=1e-6
+        sf.volume(boolean_worm(design, cad_worm.SAMPLINGS[1]).shape), rel=1e-6
     )
     result = audit_worm(design, worm.shape, step=True)
     assert result.passed, result.failures
@@ -52,6 +49,19 @@ def test_the_family_that_came_out_empty_builds_and_passes_the_audit(length):
         volumes[other] = sf.volume(shape)
     predicted = volumes[14.0] + (volumes[17.0] - volumes[14.0]) * (length - 14.0) / 3.0
     assert sf.volume(worm.shape) == pytest.approx(predicted, rel=2e-5)
+
+
+def test_a_length_whose_half_sits_on_a_rounding_step_is_sewn():
+    # the growth grid's two-turn worm: its half length -7.8539815 and the trim curves' ends
+    # (4e-15 off) were rounded to two nodes of the chamfer's face walk, which then lost both
+    # trim curves (15 free edges) and the Boolean fallback made the worm
+    design = family(15.707963)
+    worm = cad_worm.build_worm(design)
+    assert worm.construction == "assembled from its faces"
+    assert sf.is_valid(worm.shape)
+    # the cut that worked for it (the second sampling) is the same solid
+    cut = boolean_worm(design, cad_worm.SAMPLINGS[1]).shape
+    assert sf.volume(worm.shape) == pytest.approx(sf.volume(cut), rel=1e-6)
 
 
 @pytest.mark.proof
