@@ -90,8 +90,8 @@ def faces(
     """
     crossing = _crossing(curves, scale)
     if crossing is not None:
-        a, b, at = crossing
-        x, y = at / scale
+        a, b, near = crossing
+        x, y = near / scale
         what = sorted({curves[a].kind.value, curves[b].kind.value})
         raise InternalError(
             f"{' and '.join(what) if len(what) > 1 else 'two ' + what[0] + 's'} cross near "
