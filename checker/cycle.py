@@ -43,6 +43,7 @@ import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -62,7 +63,10 @@ from .mesh_zones import MeshZones, assembly_reach, checked_wheel
 from .prefilter import MARGIN, WormTriangles, flag_disk, flag_rollers
 from .prism_volume import Prism, part_volumes
 from .wheel_solids import PART_KINDS, roller_affine, shrunk_bounds, shrunk_solids
-from .worm_mesh import WormMesh, WormSource, worm_mesh
+from .worm_mesh import WormMesh, WormSource, rebuilt, worm_mesh
+
+if TYPE_CHECKING:
+    from ..parallel.fresh import FreshProcess
 
 HAND_PROBE_STEPS = 4  # steps of the opposite-hand check of an interfering worm
 _WEDGES = 12  # angular wedges the worm is split into for the booleans
@@ -404,8 +408,10 @@ def check(
             the wheel is moved, the worm shifted, the rollers resized and roller 01 turned ahead
             over the cycle, as :mod:`rollerworm.contact.placement` defines them.
         processes: 2 splits the steps (from :data:`PARALLEL_STEPS` of them) over this process
-            and a forked child, 1 keeps them here; ``None`` takes the environment variable
-            ``ROLLERWORM_PROCESSES``, else 1 inside a dask worker and 2 elsewhere
+            and a second one (a fresh interpreter: :mod:`rollerworm.parallel.fresh`), 1 keeps
+            them here;
+            ``None`` takes the environment variable ``ROLLERWORM_PROCESSES``, else 1 inside a
+            dask worker and 2 elsewhere
             (:func:`rollerworm.parallel.processes.processes_wanted`). The result is the same.
 
     Returns:
@@ -417,6 +423,36 @@ def check(
     """
     two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes) == 2
     design = as_design(params_or_design)
+    if two and steps >= PARALLEL_STEPS:
+        from ..parallel import fresh
+
+        worker = fresh.start()  # its imports pass while the worm is meshed here
+        try:
+            return _checked(
+                design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec,
+                progress, prefilter, errors, worker,
+            )  # fmt: skip
+        finally:
+            worker.discard()  # a worker given no job (an error before it) is stopped
+    return _checked(
+        design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec, progress,
+        prefilter, errors, None,
+    )  # fmt: skip
+
+
+def _checked(
+    design: Design,
+    worm: WormSource,
+    steps: int,
+    tolerance: float,
+    max_backlash_arcsec: float | None,
+    phase_error_arcsec: float,
+    progress: bool,
+    prefilter: bool,
+    errors,
+    worker: FreshProcess | None,
+) -> CheckResult:
+    """:func:`check` of a resolved design, with its second process ``worker`` (or none)."""
     from ..contact.errors import errors_from_mapping
 
     errors = errors_from_mapping(errors)
@@ -434,9 +470,17 @@ def check(
         else float(max_backlash_arcsec)
     )
     wheel = checked_wheel(design, errors)
-    setup = _Worm.of(mesh, wheel, tolerance, prefilter, assembly_reach(errors, wheel))
+    reach = assembly_reach(errors, wheel)
+    if worker is not None:  # it prepares its worm while this process prepares the same
+        phi1, phase, placement = _step_inputs(design, steps, phase_error_arcsec, errors)
+        job = StepJob(
+            design, mesh.vertices, mesh.faces, mesh.source, wheel, tolerance, prefilter,
+            reach, phi1, phase, placement, np.arange(1, steps, 2),
+        )  # fmt: skip
+        worker.run(functools.partial(job_steps, job))
+    setup = _Worm.of(mesh, wheel, tolerance, prefilter, reach)
     result = _cycle(
-        design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors, two
+        design, setup, steps, tolerance, limit, phase_error_arcsec, progress, errors, worker
     )
     if result.interference:
         # the mirror image has the same dimensions (the rules are symmetric): no re-resolve
@@ -563,6 +607,63 @@ def _steps(
     return f
 
 
+@dataclass(frozen=True)
+class StepJob:
+    """The steps a second process runs (:func:`job_steps`), with what it needs to prepare
+    them as the first process does.
+
+    Attributes:
+        design: The drive.
+        vertices: The worm mesh's vertices (n, 3), mm.
+        faces: Its triangles (m, 3); the solid is rebuilt from the two
+            (:func:`~rollerworm.checker.worm_mesh.rebuilt`), as the first process's was.
+        source: Where the mesh came from, for messages.
+        geom: The checked wheel.
+        tolerance: The check's tolerance, mm.
+        prefilter: Whether the triangle prefilter is wanted.
+        reach: The assembly errors' reach, mm.
+        phi1: Every step's worm angle, rad.
+        phase: The wheel's phase error, rad.
+        placement: The assembly errors' placement, or ``None``.
+        which: The steps to run.
+    """
+
+    design: Design
+    vertices: np.ndarray
+    faces: np.ndarray
+    source: str
+    geom: WheelLayout
+    tolerance: float
+    prefilter: bool
+    reach: float
+    phi1: np.ndarray
+    phase: float
+    placement: Any
+    which: np.ndarray
+
+
+def job_steps(job: StepJob) -> dict:
+    """The figures of a :class:`StepJob`'s steps (see :func:`_steps`), its worm prepared as
+    :func:`check` prepares it."""
+    mesh = rebuilt(job.vertices, job.faces, job.source)
+    w = _Worm.of(mesh, job.geom, job.tolerance, job.prefilter, job.reach)
+    return _steps(
+        job.design, w, job.phi1, job.phase, job.tolerance, job.placement, job.which, False
+    )
+
+
+def _step_inputs(design: Design, steps: int, phase_error_arcsec: float, errors):
+    """``(phi1, phase, placement)`` of the check's steps: every step's worm angle (rad), the
+    wheel's phase error (rad) and the assembly errors' placement (``None`` without)."""
+    placement = None
+    if errors is not None and not errors.is_zero:
+        from ..contact.placement import Placement
+
+        placement = Placement.of(design, errors)
+    phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
+    return phi1, phase_error_arcsec * ARCSEC, placement
+
+
 def _cycle(
     design: Design,
     w: _Worm,
@@ -572,32 +673,21 @@ def _cycle(
     phase_error_arcsec: float,
     progress: bool,
     errors=None,
-    two_processes: bool = False,
+    worker: FreshProcess | None = None,
 ) -> CheckResult:
-    """The check of the prepared worm ``w`` against ``design`` at ``steps`` steps (from
-    :data:`PARALLEL_STEPS` of them split over two processes with ``two_processes``)."""
-    phase = phase_error_arcsec * ARCSEC
-    placement = None
-    if errors is not None and not errors.is_zero:
-        from ..contact.placement import Placement
-
-        placement = Placement.of(design, errors)
-    phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
+    """The check of the prepared worm ``w`` against ``design`` at ``steps`` steps, every second
+    one by the second process ``worker`` when there is one (sent its job by :func:`_checked`)."""
+    phi1, phase, placement = _step_inputs(design, steps, phase_error_arcsec, errors)
     run = functools.partial(_steps, design, w, phi1, phase, tolerance, placement)
-    if two_processes and steps >= PARALLEL_STEPS:
-        # the steps are independent: a forked child takes every second one (numpy and
-        # manifold3d only, which work in a child); the parent shows the progress of its half
-        from ..parallel import fork
+    if worker is not None:
+        # the steps are independent: the second process (a fresh interpreter, not a fork:
+        # parallel/fresh), sent its job already, takes every second one; this one shows the
+        # progress of its half
         from ..parallel.blas import one_blas_thread
 
         with one_blas_thread():
-            child = fork.start(functools.partial(run, np.arange(1, steps, 2), False))
-            try:
-                mine = run(np.arange(0, steps, 2), progress)
-            except BaseException:
-                child.discard()
-                raise
-            theirs = child.join()
+            mine = run(np.arange(0, steps, 2), progress)
+        theirs = worker.result()
         f = {key: np.empty((steps,) + mine[key].shape[1:], mine[key].dtype) for key in mine}
         for key in f:
             f[key][0::2], f[key][1::2] = mine[key], theirs[key]

@@ -67,25 +67,34 @@ def _from_arrays(vertices, faces, source: str) -> WormMesh:
         raise DesignError(
             f"worm {source} is not a closed manifold solid ({solid.status().name})", None
         )
-    out = solid.to_mesh()
-    return WormMesh(
-        np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
-        np.asarray(out.tri_verts),
-        solid,
-        source,
-    )
+    return _canonical(solid, source)
 
 
 def _from_manifold(solid: m3d.Manifold, source: str) -> WormMesh:
     if solid.is_empty():
         raise DesignError(f"worm {source} is empty", None)
+    return _canonical(solid, source)
+
+
+def _canonical(solid: m3d.Manifold, source: str) -> WormMesh:
+    """The mesh of ``solid``, with the solid rebuilt from that mesh's own arrays
+    (:func:`rebuilt`), so a second process given the arrays has the very same solid."""
     out = solid.to_mesh()
-    return WormMesh(
-        np.asarray(out.vert_properties, dtype=np.float64)[:, :3],
-        np.asarray(out.tri_verts),
-        solid,
-        source,
+    vertices = np.asarray(out.vert_properties, dtype=np.float64)[:, :3]
+    return rebuilt(vertices, np.asarray(out.tri_verts), source)
+
+
+def rebuilt(
+    vertices: np.ndarray, faces: np.ndarray, source: str, coarse_below: float = -math.inf
+) -> WormMesh:
+    """The worm mesh of these arrays as they are (no merge: the arrays of a
+    :class:`WormMesh`), its solid built from them; the same arrays give the same solid in any
+    process (``rollerworm.parallel.fresh``)."""
+    mesh = m3d.Mesh(  # writable copies: manifold3d takes no read-only array
+        vert_properties=np.array(vertices, dtype=np.float32, order="C"),
+        tri_verts=np.array(faces, dtype=np.uint32, order="C"),
     )
+    return WormMesh(vertices, faces, m3d.Manifold(mesh), source, coarse_below)
 
 
 def _from_shape(shape, tol: float, source: str, zones: ZonesSource = None) -> WormMesh:

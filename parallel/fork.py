@@ -10,7 +10,10 @@ figures, the stage timings).
 
 The child must not start OCCT's parallel algorithms (``BRepMesh`` in parallel, parallel
 Booleans): the worker threads of OCCT's thread pool belong to the parent and do not exist in
-the child, whose pool would wait for them forever. Work given to :func:`start` therefore uses
+the child, whose pool would wait for them forever. Nor may it call manifold3d, which runs on
+TBB's thread pool: a CI run's child waited forever in manifold3d on a lock a pool thread of
+the parent had held at the fork (the check's second process is a fresh interpreter for that:
+:mod:`rollerworm.parallel.fresh`). Work given to :func:`start` therefore uses
 only serial OCCT calls (the preview tessellates with ``parallel=False``; BRepCheck, the
 integrals, the projections and STEP writing are serial) and numpy / Pillow.
 """
@@ -82,8 +85,8 @@ def start(work: Callable[[], Any], fork: bool | None = None) -> Forked:
         work: The work; its result and any exception must pickle (an exception that does not
             comes back as ``RuntimeError`` with its traceback).
         fork: Fork (default: where the platform has ``os.fork``); ``False`` runs the work
-            here, at once. The child runs only the work's numpy, manifold3d or serial OCCT
-            calls and a pickle: no lock another thread of this process may hold (a dask
+            here, at once. The child runs only the work's numpy or serial OCCT calls and a
+            pickle: no lock another thread of this process may hold (a dask
             worker's, tqdm's monitor) is taken there, and Python resets its own at the fork.
 
     Returns:

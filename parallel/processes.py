@@ -1,6 +1,6 @@
 """How many processes a piece of work may use: the caller's choice, else the environment's.
 
-The mesh-cycle check splits its steps over two processes (:mod:`rollerworm.parallel.fork`).
+The mesh-cycle check splits its steps over two processes (:mod:`rollerworm.parallel.fresh`).
 That is right on a workstation and wrong where something else already spreads work over the
 cores: inside a dask worker (``rollerworm explore --verify``, a user's own cluster), each
 worker is one process among many, and forking a second one per task only contends for them.
@@ -12,7 +12,7 @@ import os
 import sys
 
 PROCESSES_ENV = "ROLLERWORM_PROCESSES"
-"""Environment variable: ``1`` keeps the check in one process, ``2`` lets it fork a second."""
+"""Environment variable: ``1`` keeps the check in one process, ``2`` lets it start a second."""
 
 ALLOWED = (1, 2)
 """The process counts a caller may ask for."""

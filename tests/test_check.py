@@ -473,13 +473,13 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
     worm = mesh_for(SAMPLE, "roller_radius=6.97")  # interfering: depths and volumes at steps
     steps = 8
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps)  # the split from 8 steps on
-    from rollerworm.parallel import fork
+    from rollerworm.parallel import fresh
 
-    forked = []
-    start = fork.start
-    monkeypatch.setattr(fork, "start", lambda work: forked.append(1) or start(work))
+    started = []
+    start = fresh.start
+    monkeypatch.setattr(fresh, "start", lambda: started.append(1) or start())
     split = check(design, worm, steps=steps, tolerance=TOL)
-    assert forked  # the child computed its half
+    assert started  # the second process computed its half (a fresh interpreter)
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps + 1)
     serial = check(design, worm, steps=steps, tolerance=TOL)
     assert split.volume_mm3 > 0 and split.penetration_mm > TOL
@@ -501,14 +501,14 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
 
 def test_the_second_process_is_switched_off_by_argument_and_environment(mesh_for, monkeypatch):
     from rollerworm.checker import cycle
-    from rollerworm.parallel import fork
+    from rollerworm.parallel import fresh
 
     design = _design()
     worm = mesh_for(SAMPLE, "roller_radius=6.97")
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", 8)
-    forked = []
-    start = fork.start
-    monkeypatch.setattr(fork, "start", lambda work: forked.append(1) or start(work))
+    forked = []  # the second processes started
+    start = fresh.start
+    monkeypatch.setattr(fresh, "start", lambda: forked.append(1) or start())
     two = check(design, worm, steps=8, tolerance=TOL, processes=2)
     assert len(forked) == 1
     one = check(design, worm, steps=8, tolerance=TOL, processes=1)
