@@ -93,9 +93,15 @@ def faces(
         a, b, near = crossing
         x, y = near / scale
         what = sorted({curves[a].kind.value, curves[b].kind.value})
+        if what == ["trim curve"]:
+            raise InternalError(f"two trim curves cross near ({x:.3f}, {y:.3f})")
+        # a trim curve nearly tangent to the face's circle crosses the chords of its polyline,
+        # so the walk would order the curves wrongly at their node (seen: 3 of 117 random
+        # designs, which the sewing then left with 13-14 free edges)
+        other = next(k for k in what if k != "trim curve")
         raise InternalError(
-            f"{' and '.join(what) if len(what) > 1 else 'two ' + what[0] + 's'} cross near "
-            f"({x:.3f}, {y:.3f})"
+            f"a trim curve crosses the chords of the {other} polyline near "
+            f"({x:.3f}, {y:.3f}), nearly tangent to it"
         )
     nodes = PointIds(1e-6)
     ends = [(nodes.id(c.pts[0] * scale), nodes.id(c.pts[-1] * scale)) for c in curves]
@@ -339,6 +345,6 @@ def pieces_of(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
         raise InternalError(
             f"on the blank's {kind.value} at {where}, {exc} in {coords}: the sampled groove "
             "intersects itself there"
-            if "cross near" in str(exc)
-            else f"on the blank's {kind.value} at {where}: {exc}"
+            if str(exc).startswith("two trim curves cross")
+            else f"on the blank's {kind.value} at {where}: {exc} in {coords}"
         ) from exc

@@ -50,6 +50,17 @@ def test_crossing_polylines_are_found_and_curves_meeting_at_a_node_are_not():
     assert ar._crossing([_run([[0, 0], [2, 0]]), _run([[0, 1], [2, 1e-3]])], np.ones(2)) is None
 
 
+def test_a_trim_curve_across_an_arcs_chords_is_named_as_such():
+    # a trim curve ending on the circle r = 40, nearly tangent to it: inside the circle, but
+    # across the chords of the arc's polyline (0.05 rad steps), which the walk orders by
+    t = np.linspace(0.0, 0.3, 7)
+    arc = ar.Curve(ar.CurveKind.ARC, np.stack([40 * np.cos(t), 40 * np.sin(t)], -1))
+    s = np.linspace(0.0, 0.1, 30)
+    run = _run(np.stack([(40 - 0.5 * s**2) * np.cos(s), (40 - 0.5 * s**2) * np.sin(s)], -1))
+    with pytest.raises(ar.InternalError, match="crosses the chords of the arc polyline near"):
+        ar.faces([arc, run], np.ones(2))
+
+
 def test_crossing_trim_curves_stop_the_face_walk_with_the_place():
     x = [_run([[0, 0], [1, 1], [2, 2]]), _run([[0, 2], [1, 1.5], [2, 0]])]
     with pytest.raises(ar.InternalError, match=r"two trim curves cross near \(1\.500, 1\.500\)"):
