@@ -94,7 +94,10 @@ def faces(
         x, y = near / scale
         what = sorted({curves[a].kind.value, curves[b].kind.value})
         if what == ["trim curve"]:
-            raise InternalError(f"two trim curves cross near ({x:.3f}, {y:.3f})")
+            raise InternalError(
+                f"two trim curves cross near ({x:.3f}, {y:.3f}): the sampled groove intersects "
+                "itself there"
+            )
         # a trim curve nearly tangent to the face's circle crosses the chords of its polyline,
         # so the walk would order the curves wrongly at their node (seen: 3 of 117 random
         # designs, which the sewing then left with 13-14 free edges)
@@ -342,9 +345,4 @@ def pieces_of(m: Meridian, i: int, runs: list[TrimCurve]) -> list[Piece]:
         (ra, za), (rb, zb) = m.edge(i)
         where = f"z = {za:.3f} mm" if kind is FaceKind.PLANE else f"r = {ra:g}-{rb:g} mm"
         coords = "(x, y)" if kind is FaceKind.PLANE else "(theta, z)"
-        raise InternalError(
-            f"on the blank's {kind.value} at {where}, {exc} in {coords}: the sampled groove "
-            "intersects itself there"
-            if str(exc).startswith("two trim curves cross")
-            else f"on the blank's {kind.value} at {where}: {exc} in {coords}"
-        ) from exc
+        raise InternalError(f"on the blank's {kind.value} at {where}, in {coords}: {exc}") from exc

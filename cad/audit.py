@@ -370,10 +370,9 @@ def audit_worm(
     figures: dict[str, Any] = {}
     for part in AuditPart:
         figures.update(measure_part(part, design, shape, flank_points, seed))
-    audit = audit_of(figures)
     out = dict(figures)
-    failures = list(audit.failures)
-    volume, area = audit.volume_mm3, audit.area_mm2
+    failures = list(audit_of(figures).failures)
+    volume, area = figures["volume_mm3"], figures["area_mm2"]
     if step is not False:
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp) / "worm.step" if step is True else Path(step)

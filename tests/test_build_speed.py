@@ -329,9 +329,8 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     worm = build_worm(design)
     assert worm.construction == (
         "Boolean cut of the blank by the groove (groove continued 0.5 deg, 25 columns), "
-        "after assembled from its faces: on the blank's plane at z = 18.992 mm, two trim "
-        "curves cross near (10.104, 14.712) in (x, y): the sampled groove intersects itself "
-        "there"
+        "after assembled from its faces: on the blank's plane at z = 18.992 mm, in (x, y): two "
+        "trim curves cross near (10.104, 14.712): the sampled groove intersects itself there"
     )
     shape = worm.shape
     assert is_valid(shape)
