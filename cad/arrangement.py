@@ -98,22 +98,15 @@ def faces(
                 f"two trim curves cross near ({x:.3f}, {y:.3f}): the sampled groove intersects "
                 "itself there"
             )
-        # a trim curve nearly tangent to the face's circle crosses the chords of its polyline,
-        # so the walk would order the curves wrongly at their node (seen: 3 of 117 random
-        # designs, which the sewing then left with 13-14 free edges)
         other = next(k for k in what if k != "trim curve")
-        raise InternalError(
-            f"a trim curve crosses the chords of the {other} polyline near "
-            f"({x:.3f}, {y:.3f}), nearly tangent to it"
-        )
+        raise InternalError(f"a trim curve crosses a {other} near ({x:.3f}, {y:.3f})")
     nodes = PointIds(1e-6)
     ends = [(nodes.id(c.pts[0] * scale), nodes.id(c.pts[-1] * scale)) for c in curves]
     leaving: dict[int, list[tuple[float, int, bool]]] = {}
     for ci, c in enumerate(curves):
-        for fwd, p0, p1 in ((True, c.pts[0], c.pts[1]), (False, c.pts[-1], c.pts[-2])):
-            d = (p1 - p0) * scale
+        for fwd in (True, False):
             node = ends[ci][0 if fwd else 1]
-            leaving.setdefault(node, []).append((math.atan2(d[1], d[0]), ci, fwd))
+            leaving.setdefault(node, []).append((_leaving_angle(c, fwd, scale), ci, fwd))
     for lst in leaving.values():
         lst.sort()
     used: set[tuple[int, bool]] = set()
@@ -134,24 +127,64 @@ def faces(
             if h != face[0]:
                 raise InternalError("the faces of a blank face do not close (crossing curves)")
             poly = np.concatenate([curves[c].pts if f else curves[c].pts[::-1] for c, f in face])
-            q = poly * scale
-            area = 0.5 * np.sum(q[:, 0] * np.roll(q[:, 1], -1) - np.roll(q[:, 0], -1) * q[:, 1])
-            if area > 0:
+            if _area(curves, face, poly * scale) > 0:
                 out.append((face, poly))
     return out
+
+
+def _area(curves: list[Curve], face: list[tuple[int, bool]], q: FloatArray) -> float:
+    """Signed area of a face (positive counter-clockwise) from its boundary polygon ``q``
+    (scaled), with the circular segments between its arcs and their chords added: a sliver
+    between an arc and a trim curve nearly tangent to it lies partly outside the chords."""
+    area = 0.5 * float(np.sum(q[:, 0] * np.roll(q[:, 1], -1) - np.roll(q[:, 0], -1) * q[:, 1]))
+    for ci, fwd in face:
+        c = curves[ci]
+        if c.arc is not None:
+            radius, a, b = c.arc
+            n = len(c.pts) - 1
+            step = (b - a) / n  # the polyline's steps are equal
+            segments = 0.5 * radius**2 * n * (step - math.sin(step))
+            area += segments if fwd else -segments
+    return area
+
+
+def _leaving_angle(c: Curve, forward: bool, scale: FloatArray) -> float:
+    """Direction (rad, scaled coordinates) in which curve ``c`` leaves its start (``forward``)
+    or its end node.
+
+    An arc's is its exact tangent, not its first chord's: a trim curve that leaves the same node
+    nearly tangent to the circle leaves it inside the disc, so its own first chord turns inward
+    from the tangent, but it may well turn less than the arc's 0.05 rad chord does (seen: 8 of
+    143 random designs, which the walk then misordered at the node and the sewing left with
+    13-14 free edges).
+    """
+    if c.kind is CurveKind.ARC:
+        assert c.arc is not None  # every arc carries its circle
+        _, a, b = c.arc
+        return (
+            math.atan2(math.cos(a), -math.sin(a))
+            if forward
+            else math.atan2(-math.cos(b), math.sin(b))
+        )
+    p0, p1 = (c.pts[0], c.pts[1]) if forward else (c.pts[-1], c.pts[-2])
+    d = (p1 - p0) * scale
+    return math.atan2(d[1], d[0])
 
 
 def _crossing(
     curves: list[Curve], scale: FloatArray, tol: float = 1e-6
 ) -> tuple[int, int, FloatArray] | None:
-    """The first pair of curves whose polylines cross (the scaled 2D coordinates) and a point
-    of the crossing (scaled), or ``None``.
+    """The first pair of curves that cross (the scaled 2D coordinates) and a point of the
+    crossing (scaled), or ``None``.
 
-    Segments with an end within ``tol`` of the other's end (curves meeting at a node) are not
-    tested; elsewhere a crossing is a strict change of side both ways. A groove shell that
-    intersects itself (near a worm end, its bottom across a flank: the three-start left-hand
-    worm a = 131.174, Z2 = 32, R = 9.774) gives trim curves that cross; its faces cannot be
-    sewn into the worm without cutting them along that intersection, which is the Boolean's work.
+    Polylines: segments with an end within ``tol`` of the other's end (curves meeting at a
+    node) are not tested; elsewhere a crossing is a strict change of side both ways. A groove
+    shell that intersects itself (near a worm end, its bottom across a flank: the three-start
+    left-hand worm a = 131.174, Z2 = 32, R = 9.774) gives trim curves that cross; its faces
+    cannot be sewn into the worm without cutting them along that intersection, which is the
+    Boolean's work. An arc is tested as its circle, not its polyline, whose chords a trim curve
+    nearly tangent to the circle crosses harmlessly: a trim curve crosses it where it goes more
+    than ``tol`` outside the circle.
     """
     pts = [c.pts * scale for c in curves]
     lo = np.array([p.min(0) for p in pts])
@@ -159,6 +192,17 @@ def _crossing(
     for a in range(len(curves)):
         for b in range(a + 1, len(curves)):
             if np.any(lo[a] > hi[b] + tol) or np.any(lo[b] > hi[a] + tol):
+                continue
+            arcs = [k for k in (a, b) if curves[k].kind is CurveKind.ARC]
+            if arcs:
+                if len(arcs) == 2:
+                    continue  # arcs of one circle meet at their ends only
+                arc = curves[arcs[0]].arc
+                assert arc is not None  # every arc carries its circle
+                other = pts[b if arcs[0] == a else a]
+                outside = np.flatnonzero(np.hypot(other[:, 0], other[:, 1]) > arc[0] + tol)
+                if len(outside):
+                    return a, b, other[outside[0]]
                 continue
             at = _polylines_cross(pts[a], pts[b], tol)
             if at is not None:

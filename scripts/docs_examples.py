@@ -25,8 +25,8 @@ Rules that keep the files stable:
 * the comparison (:func:`compare`) goes token by token: words and punctuation must be equal
   (runs of blanks count as one blank, so a column that widens is not a difference); numbers
   are parsed and must be equal after rounding to the digits the committed text prints them
-  with (``0.12834`` accepts 0.128335..0.128345; a float printed with more than 12 significant
-  digits, Python's full ``repr`` in ``--json`` output, is compared at 12 of them).
+  with (``0.12834`` accepts 0.128335..0.128345; a float printed with more than 10 significant
+  digits, Python's full ``repr`` in ``--json`` output, is compared at 10 of them).
 
 The commands run as ``python -m rollerworm.cli`` with this interpreter, from the repository
 root, so the documented relative paths (``samples/...``) are the ones used, with ``CI=true``
@@ -119,7 +119,9 @@ MASKS: tuple[tuple[re.Pattern[str], str], ...] = (
 
 # a number: not glued to a word or a dot before it (so "a75", "roller_01", "1..4"'s 4 stay words)
 _NUMBER = re.compile(r"(?<![\w.])[-+]?\d+(?:\.(\d+))?(?:[eE]([-+]?\d+))?(?![\w.]*\w)")
-_MAX_SIGNIFICANT = 12
+# a full repr (--json) is compared at 10 significant digits: its 11th and 12th vary with the CPU
+# (the tca's JSON differed at 1e-11 relative between two machines of this workplace)
+_MAX_SIGNIFICANT = 10
 
 
 def command_line(example: Example) -> str:

@@ -68,9 +68,10 @@ def test_numbers_compare_at_their_printed_digits():
     assert compare("min -0.0000", "min 0.0000") == []  # the sign of a rounded zero
     assert compare("2.201e-06 mm", "2.2014e-06 mm") == []
     assert compare("2.201e-06 mm", "2.202e-06 mm")
-    # a full repr (--json) is compared at 12 significant digits
-    assert compare('"min": -21.85052897721603', '"min": -21.850528977216') == []
-    assert compare('"min": -21.85052897721603', '"min": -21.85052897731603')
+    # a full repr (--json) is compared at 10 significant digits
+    assert compare('"min": -21.85052897721603', '"min": -21.8505289772') == []
+    assert compare('"min": -21.85052897721603', '"min": -21.85052897751603') == []  # 11th digit
+    assert compare('"min": -21.85052897721603', '"min": -21.85052907721603')  # 8th digit
 
 
 def test_words_must_match_and_blank_runs_do_not_count():

@@ -50,15 +50,36 @@ def test_crossing_polylines_are_found_and_curves_meeting_at_a_node_are_not():
     assert ar._crossing([_run([[0, 0], [2, 0]]), _run([[0, 1], [2, 1e-3]])], np.ones(2)) is None
 
 
-def test_a_trim_curve_across_an_arcs_chords_is_named_as_such():
-    # a trim curve ending on the circle r = 40, nearly tangent to it: inside the circle, but
-    # across the chords of the arc's polyline (0.05 rad steps), which the walk orders by
-    t = np.linspace(0.0, 0.3, 7)
-    arc = ar.Curve(ar.CurveKind.ARC, np.stack([40 * np.cos(t), 40 * np.sin(t)], -1))
+def _arc(radius, a, b):
+    t = np.linspace(a, b, max(3, int(np.ceil((b - a) / 0.05))))
+    pts = np.stack([radius * np.cos(t), radius * np.sin(t)], -1)
+    return ar.Curve(ar.CurveKind.ARC, pts, arc=(radius, a, b))
+
+
+def test_a_trim_curve_nearly_tangent_to_the_circle_is_walked_by_the_exact_tangent():
+    # a trim curve across the disc r = 40 from angle 0 to 0.1, at most 2.5 um inside the circle:
+    # inside the true circle, but outside the chords of the arcs' polylines (0.05 rad steps,
+    # 12.5 um sagitta); ordered by those chords at its ends, the walk misordered the curves
     s = np.linspace(0.0, 0.1, 30)
-    run = _run(np.stack([(40 - 0.5 * s**2) * np.cos(s), (40 - 0.5 * s**2) * np.sin(s)], -1))
-    with pytest.raises(ar.InternalError, match="crosses the chords of the arc polyline near"):
-        ar.faces([arc, run], np.ones(2))
+    radius = 40 - s * (0.1 - s)
+    run = _run(np.stack([radius * np.cos(s), radius * np.sin(s)], -1))
+    lens, rest = _arc(40.0, 0.0, 0.1), _arc(40.0, 0.1, 2 * np.pi)
+    curves = [lens, rest, run]
+    assert ar._crossing(curves, np.ones(2)) is None
+    found = sorted(sorted(face) for face, _ in ar.faces(curves, np.ones(2)))
+    # the sliver between the trim curve and its arc, and the rest of the disc
+    assert found == [[(0, True), (2, False)], [(1, True), (2, True)]]
+
+
+def test_a_trim_curve_outside_the_circle_crosses_the_arc():
+    s = np.linspace(0.0, 0.1, 30)
+    radius = 40 + s * (0.1 - s)
+    run = _run(np.stack([radius * np.cos(s), radius * np.sin(s)], -1))
+    found = ar._crossing([_arc(40.0, 0.0, 0.1), run], np.ones(2))
+    assert found is not None and found[:2] == (0, 1)
+    assert np.hypot(*found[2]) > 40 + 1e-6
+    with pytest.raises(ar.InternalError, match=r"a trim curve crosses a arc near \(40"):
+        ar.faces([_arc(40.0, 0.0, 0.1), _arc(40.0, 0.1, 2 * np.pi), run], np.ones(2))
 
 
 def test_crossing_trim_curves_stop_the_face_walk_with_the_place():

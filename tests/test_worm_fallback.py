@@ -16,7 +16,7 @@ from rollerworm.cad import surfaces as sf
 from rollerworm.cad import worm as cad_worm
 from rollerworm.cad.audit import audit_worm
 from rollerworm.geometry.errors import InternalError
-from rollerworm.geometry.params import load_params
+from rollerworm.geometry.params import load_params, params_from_mapping
 from rollerworm.geometry.rules import resolve
 
 FAMILY = ["centre_distance=150", "roller_count=120", "roller_radius=3.5"]
@@ -61,6 +61,28 @@ def test_a_length_whose_half_sits_on_a_rounding_step_is_sewn():
     assert sf.is_valid(worm.shape)
     # the cut that worked for it (the second sampling) is the same solid
     cut = boolean_worm(design, cad_worm.SAMPLINGS[1]).shape
+    assert sf.volume(worm.shape) == pytest.approx(sf.volume(cut), rel=1e-6)
+
+
+def test_a_trim_curve_nearly_tangent_to_the_end_circle_is_sewn():
+    # case 103 of the 1,000-design run (seed 2026): on the end plane z = -58.129 mm a trim curve
+    # leaves the outer circle nearly tangent to it, turning inward less than the circle's
+    # polyline chords; ordered by those chords, the face walk misordered the node and the worm
+    # fell back to the Boolean (8 of 143 random designs did)
+    values = dict(
+        centre_distance=123.524,
+        worm_starts=1,
+        roller_count=40,
+        roller_radius=2.893,
+        throat_coefficient=0.2686,
+        hand="left",
+        layout="single",
+    )
+    design = resolve(params_from_mapping(values))
+    worm = cad_worm.build_worm(design)
+    assert worm.construction == "assembled from its faces"
+    assert sf.is_valid(worm.shape)
+    cut = boolean_worm(design).shape
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(cut), rel=1e-6)
 
 
