@@ -508,10 +508,12 @@ def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float
     from ..contact.placement import worm_frame_affine
 
     err = worm_frame_affine(placement, phi1, design.hand)
+    ahead = placement.index_of(np.arange(design.z2))
+    pitch = 2 * math.pi / design.z2
     out = {}
     for j, m in mats.items():
-        if j == 0 and placement.index:  # roller 01 alone sits ahead (the disk is round)
-            m = roller_affine(design, phi1, phi2_0 + placement.index)
+        if ahead[j]:  # the roller sits its index error ahead (the disk is round)
+            m = roller_affine(design, phi1, phi2_0 + j * pitch + ahead[j])
         out[j] = np.column_stack([err[:, :3] @ m[:, :3], err[:, :3] @ m[:, 3] + err[:, 3]])
     return out
 

@@ -47,10 +47,27 @@ COARSE_ANGULAR = 0.5  # rad, angular deflection of the unreachable faces
 
 
 def checked_wheel(design: Design, errors: AssemblyErrors) -> WheelLayout:
-    """The wheel the check places: the design's, rollers resized by the radius error."""
+    """The wheel the check places: the design's, rollers resized by the radius error.
+
+    Raises:
+        ArgumentError: Naming ``errors["roller_radius"]`` when it differs between rollers: the
+            check places one roller shape (``tca`` and ``load`` take per-roller radii).
+    """
+    from ..contact.errors import error_argument
+    from ..geometry.errors import ArgumentError
     from ..geometry.wheel import WheelLayout
 
-    return replace(WheelLayout.of(design), R=design.R + errors.roller_radius)
+    radii = errors.per_roller("roller_radius", design.z2)
+    if np.any(radii != radii[0]):
+        raise ArgumentError(
+            error_argument("roller_radius"),
+            errors.roller_radius,
+            "differs between rollers, which the check does not model yet (it places one "
+            "roller shape; tca and load take per-roller radii)",
+            "(mm)",
+            ",".join(f"{v:g}" for v in radii),
+        )
+    return replace(WheelLayout.of(design), R=design.R + float(radii[0]))
 
 
 def assembly_reach(errors: AssemblyErrors, wheel: WheelLayout) -> float:

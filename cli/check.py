@@ -105,9 +105,9 @@ def run(args: argparse.Namespace, params) -> int:
         print(f"worm                    {result.worm_source}")
         print(f"steps                   {len(result.phi1)} over one wheel pitch")
         print(f"tolerance               {result.tolerance_mm:g} mm")
-        applied = {k: v for k, v in assembly_errors(args).as_dict().items() if v}
-        if applied:
-            print("assembly errors         " + ", ".join(f"{k}={v:g}" for k, v in applied.items()))
+        applied = assembly_errors(args)
+        if not applied.is_zero:
+            print("assembly errors         " + applied.text())
         print(f"max penetration         {result.describe('penetration')}")
         print(f"max intersection volume {result.describe('volume')}")
         print(f"max backlash            {result.describe('backlash')}")

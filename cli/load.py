@@ -53,6 +53,7 @@ def run(args: argparse.Namespace, params) -> int:
     torque, speed, steps, slices = inputs.torque_nm, inputs.speed_rpm, inputs.steps, inputs.slices
     errors = assembly_errors(args)
     check_out_dir(args.out)
+    from ..contact.errors import errors_from_mapping
     from ..pipelines.load import run_load
 
     with hold_out(args.out, "load"):
@@ -85,8 +86,7 @@ def run(args: argparse.Namespace, params) -> int:
             + (
                 ""
                 if result.errors is None
-                else ", assembly errors "
-                + ", ".join(f"{k}={v:g}" for k, v in result.errors.items() if v)
+                else ", assembly errors " + errors_from_mapping(result.errors).text()
             )
             + ":"
         )

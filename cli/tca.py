@@ -27,7 +27,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         type=int,
         default=DEFAULT_STEPS,
         help=f"worm angle steps over one wheel pitch (default {DEFAULT_STEPS}; "
-        "a whole wheel turn with a roller_index error)",
+        "a whole wheel turn with index errors or radius errors that differ between rollers)",
     )
     parser.add_argument(
         "--split-shift",
@@ -91,7 +91,7 @@ def _print_table(result, sens) -> None:
         ("edge contact", "yes" if result.edge_contact else "no"),
         (
             "errors",
-            ", ".join(f"{k}={v:g}" for k, v in result.errors.as_dict().items() if v) or "none",
+            result.errors.text(),
         ),
         ("steps", f"{len(result.phi1)}"),
     ]

@@ -66,6 +66,8 @@ class TurnProblem:
         p: (n,) worm angle, rad, at which roller 0 would stand where each roller stands (the
             worm is symmetric under turns of ``2 pi / Z1``): ``p = psi_nominal / i21``.
         psi: (n,) nominal wheel angle of each roller (index error included), rad.
+        dR: (n,) radius error of each roller, mm; ``None``: the placement's, the same on every
+            roller.
     """
 
     design: Design
@@ -73,6 +75,7 @@ class TurnProblem:
     surface: Surface
     p: FloatArray
     psi: FloatArray
+    dR: FloatArray | None = None
 
     @property
     def sign(self) -> float:
@@ -107,7 +110,7 @@ def turn_function(
     x_m, y_m, h = d.a - x[..., 0], x[..., 2], x[..., 1]
     rho = np.hypot(x_m, y_m)
     beta = np.arctan2(y_m, x_m)
-    r = d.R + pl.dR
+    r = d.R + (pl.dR if prob.dR is None else prob.dR)
     cos_c = (rho * rho + d.a * d.a - r * r) / (2 * d.a * rho)
     alpha_c = np.arccos(np.clip(cos_c, -1.0, 1.0))
     g = prob.sign * (beta - psi) - alpha_c

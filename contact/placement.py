@@ -40,8 +40,12 @@ class Placement:
         w: Wheel shift along its axis ``y_n``, + = rollers withdraw, mm.
         gamma: Wheel axis turned by ``Rx(-gamma)`` about ``x_n``, rad (model sign).
         dz: Worm shift along ``z_n``, mm (model sign).
-        dR: Roller radius error, mm.
-        index: Model roller 0 placed this much ahead, rad.
+        dR: Roller radius error of every roller, mm (0 when :attr:`roller_dR` is given).
+        index: Model roller 0 placed this much ahead, rad (0 when :attr:`roller_index` is).
+        roller_dR: Per model roller ``j`` its radius error, mm; ``None``: every roller's is
+            :attr:`dR`.
+        roller_index: Per model roller ``j`` how far it sits ahead, rad; ``None``: model
+            roller 0 alone, by :attr:`index`.
     """
 
     da: float = 0.0
@@ -50,19 +54,68 @@ class Placement:
     dz: float = 0.0
     dR: float = 0.0
     index: float = 0.0
+    roller_dR: tuple[float, ...] | None = None
+    roller_index: tuple[float, ...] | None = None
 
     @classmethod
     def of(cls, design: Design, errors: AssemblyErrors) -> Placement:
-        """The model-frame motion of the physical ``errors`` for ``design``'s hand."""
+        """The model-frame motion of the physical ``errors`` for ``design``'s hand.
+
+        A per-roller error is taken to the model rollers (model roller ``j`` is the wheel's
+        roller ``hand j mod Z2``, :func:`rollerworm.geometry.wheel.roller_number`); radius
+        errors equal on every roller are the scalar form.
+
+        Raises:
+            ArgumentError: A per-roller error without one value per roller
+                (:meth:`AssemblyErrors.per_roller`).
+        """
         h = design.hand
+        model = (h * np.arange(design.z2)) % design.z2  # physical roller of model roller j
+        d_r: float = 0.0
+        per_r: tuple[float, ...] | None = None
+        if isinstance(errors.roller_radius, tuple):
+            radii = errors.per_roller("roller_radius", design.z2)[model]
+            if np.all(radii == radii[0]):
+                d_r = float(radii[0])
+            else:
+                per_r = tuple(float(v) for v in radii)
+        else:
+            d_r = errors.roller_radius
+        index: float = 0.0
+        per_index: tuple[float, ...] | None = None
+        if isinstance(errors.roller_index, tuple):
+            turns = errors.per_roller("roller_index", design.z2)[model] * ARCSEC
+            per_index = tuple(float(v) for v in turns)
+        else:
+            index = errors.roller_index * ARCSEC
         return cls(
             da=errors.centre_distance,
             w=errors.wheel_axial,
             gamma=h * errors.shaft_angle * ARCMIN,
             dz=h * errors.worm_axial,
-            dR=errors.roller_radius,
-            index=errors.roller_index * ARCSEC,
+            dR=d_r,
+            index=index,
+            roller_dR=per_r,
+            roller_index=per_index,
         )
+
+    @property
+    def whole_turn(self) -> bool:
+        """The rollers differ, so an analysis must cover a whole wheel turn, not one pitch."""
+        return bool(self.index) or self.roller_index is not None or self.roller_dR is not None
+
+    def index_of(self, j: NDArray[np.intp]) -> NDArray[np.float64]:
+        """How far each model roller ``j`` sits ahead of its nominal place, rad."""
+        j = np.asarray(j)
+        if self.roller_index is not None:
+            return np.asarray(self.roller_index)[j]
+        return np.where(j == 0, self.index, 0.0)
+
+    def radius_error_of(self, j: NDArray[np.intp]) -> NDArray[np.float64] | float:
+        """Radius error of each model roller ``j``, mm (one number when all are equal)."""
+        if self.roller_dR is None:
+            return self.dR
+        return np.asarray(self.roller_dR)[np.asarray(j)]
 
     def to_wheel(self, points: NDArray[np.float64]) -> NDArray[np.float64]:
         """Points (..., 3) of ``Sn`` mapped to where they sit relative to the nominal wheel.

@@ -31,7 +31,7 @@ from ..geometry.envelope import FLANKS, turned_about_axis
 from ..geometry.meshing import reach_angle
 from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
-from .placement import ARCMIN
+from .placement import ARCMIN, Placement
 
 UNIT_ERRORS = {
     "centre_distance": 0.001,
@@ -155,22 +155,31 @@ class LinearModel:
     def response(self, errors: ErrorsArgument = None) -> LinearTca:
         """First-order transmission error under ``errors`` (module docstring)."""
         e = errors_from_mapping(errors)
+        placement = Placement.of(self.design, e)
         steps, z2 = len(self.phi1), self.design.z2
-        pitches = z2 if e.roller_index else 1  # as tca: roller 01 passes every position
-        index = e.roller_index * ARCSEC
+        pitches = z2 if placement.whole_turn else 1  # as tca: every roller passes every place
+        values = {**e.as_dict(), "roller_radius": placement.dR}
+        indexed = bool(placement.index) or placement.roller_index is not None
         te: dict[str, FloatArray] = {}
         for flank in FLANKS:
             sign = flank_sign(flank)
             turn = self.turn0[flank].copy()
             for name in _KINDS:
-                value = getattr(e, name)
+                value = values[name]
                 if value:
                     turn += value * self.coef[flank][name]
             line = np.min(np.where(self.valid[flank], sign * turn, np.inf), axis=1)
             best = np.full(pitches * steps, np.inf)
             for m in range(pitches):
-                # roller 01 stands where first-pitch roller m stands; its turn is `index` less
-                g = np.where(self.j == m, line - sign * index, line) if index else line
+                # model roller j - m stands where first-pitch roller j stands
+                standing = np.mod(self.j - m, z2)
+                g = line
+                if placement.roller_dR is not None:
+                    radius = np.asarray(placement.radius_error_of(standing))[:, None]
+                    moved = turn + radius * self.coef[flank]["roller_radius"]
+                    g = np.min(np.where(self.valid[flank], sign * moved, np.inf), axis=1)
+                if indexed:
+                    g = g - sign * placement.index_of(standing)
                 b = np.full(steps, np.inf)
                 np.minimum.at(b, self.step, g)
                 best[m * steps : (m + 1) * steps] = b
@@ -187,8 +196,8 @@ def linear_tca(
     The contact lines are sampled at ``n_u`` points along the roller body; where a line leaves
     the working zone (worm tip, worm or section end) between two samples, the turn is
     interpolated to the crossing of the zone's margin, so the result is second-order accurate
-    in the sample spacing. With a ``roller_index`` error it covers a whole wheel turn, as
-    :func:`rollerworm.contact.tca.tca` does.
+    in the sample spacing. With index errors or per-roller radius errors that differ it covers
+    a whole wheel turn, as :func:`rollerworm.contact.tca.tca` does.
 
     Args:
         design: The drive.

@@ -65,7 +65,7 @@ def backlash_of_shift(
             does not move, so each call solves section B's flanks only.
     """
     placement = Placement.of(design, errors)
-    pitches = design.z2 if placement.index else 1
+    pitches = design.z2 if placement.whole_turn else 1
     phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
     rollers = Rollers.of(design, phi1)
     if fixed is None:

@@ -34,7 +34,7 @@ from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
 from ..geometry.units import ARCSEC, finite_or_none
 from ..geometry.wheel import roller_number
-from .errors import AssemblyErrors, ErrorsArgument, errors_from_mapping
+from .errors import PER_ROLLER, AssemblyErrors, ErrorsArgument, errors_from_mapping
 from .gap import (
     CONSTRAINTS,
     EDGE_TOL_MM,
@@ -70,7 +70,7 @@ class TcaResult:
     """Outcome of :func:`tca`; per-step arrays have one entry per worm angle.
 
     Per-step arrays cover one wheel pitch, or a whole wheel turn (``steps * Z2`` entries) with a
-    ``roller_index`` error.
+    ``roller_index`` error or per-roller radius errors that differ.
 
     Attributes:
         phi1: Worm angle of each step, rad.
@@ -166,8 +166,9 @@ def check_errors(design: Design, errors: AssemblyErrors) -> None:
 
     Raises:
         ArgumentError: Naming ``errors["wheel_axial"]`` at or below ``-END_MARGIN R`` (the
-            roller ends on the groove floor, which is not a flank) or ``errors["roller_radius"]``
-            at or below ``-R``.
+            roller ends on the groove floor, which is not a flank), ``errors["roller_radius"]``
+            at or below ``-R`` (on any roller), or a per-roller error without one value per
+            roller.
     """
     floor = -END_MARGIN * design.R
     if errors.wheel_axial <= floor:
@@ -179,13 +180,18 @@ def check_errors(design: Design, errors: AssemblyErrors) -> None:
             "mm",
             f"{errors.wheel_axial:g}",
         )
-    if errors.roller_radius <= -design.R:
+    for name in PER_ROLLER:
+        errors.per_roller(name, design.z2)
+    radii = errors.per_roller("roller_radius", design.z2)
+    worst = int(np.argmin(radii))
+    if radii[worst] <= -design.R:
+        which = f" (roller_{worst + 1:02d})" if isinstance(errors.roller_radius, tuple) else ""
         raise ArgumentError(
             'errors["roller_radius"]',
-            errors.roller_radius,
-            f"leaves no roller (R = {design.R:g} mm)",
+            float(radii[worst]),
+            f"leaves no roller{which} (R = {design.R:g} mm)",
             "mm",
-            f"{errors.roller_radius:g}",
+            f"{radii[worst]:g}",
         )
 
 
@@ -293,7 +299,8 @@ def tca(
             ``None`` for the nominal drive.
         steps: Worm angles per wheel pitch (worm angle ``2 pi / Z1``). The analysis covers one
             pitch, or a whole wheel turn (``Z2`` pitches, ``steps * Z2`` angles) when there is
-            a ``roller_index`` error, so that roller 01 passes every position.
+            a ``roller_index`` error or radius errors that differ between rollers, so that
+            every roller passes every position.
         split_shift: Axial shift of split section B against section A, mm, + = ``+z``
             (physical); must be 0 for a single worm.
         find_shift: Split layout: also find the zero-backlash shift (a few more solves).
@@ -312,7 +319,7 @@ def tca(
     steps = check_steps(steps)
     split_shift = check_split_shift(split_shift, design.layout)
     placement = Placement.of(design, errors)
-    pitches = design.z2 if placement.index else 1
+    pitches = design.z2 if placement.whole_turn else 1
     phi1 = np.arange(steps * pitches) * (2 * math.pi / design.z1) / steps
     rollers = Rollers.of(design, phi1[:steps])
     surfaces = worm_surfaces(design, placement, split_shift)
@@ -392,8 +399,8 @@ def contact_gaps(
 
     Args:
         design: Design or DriveParams.
-        errors: As for :func:`tca` (a ``roller_index`` error turns model roller 0, which is
-            wherever ``phi1`` puts it).
+        errors: As for :func:`tca` (index errors turn each roller, which stands wherever
+            ``phi1`` puts it; per-roller radius errors resize each).
         phi1: Worm angle, rad.
         flank: ``"A"`` or ``"B"``.
         n_u: Samples along the flank parameter ``u`` (groove floor to tip).
@@ -410,7 +417,9 @@ def contact_gaps(
     if flank not in FLANKS:
         raise ArgumentError("flank", flank, "is not 'A' or 'B'")
     placement = Placement.of(design, errors)
-    rollers = Rollers.of(design, np.array([float(phi1)]), placement.index)
+    rollers = Rollers.of(design, np.array([float(phi1)]), placement)
+    radius = placement.radius_error_of(rollers.j)
+    per_roller = None if np.isscalar(radius) else np.asarray(radius, float)
     grid = u_grid(design, n_u)
     sign = flank_sign(flank)
     first = math.inf
@@ -418,7 +427,7 @@ def contact_gaps(
     for s in worm_surfaces(design, placement, split_shift):
         if s.flank != flank:
             continue
-        prob = TurnProblem(design, placement, s, rollers.p, rollers.psi)
+        prob = TurnProblem(design, placement, s, rollers.p, rollers.psi, per_roller)
         first = min(first, float(np.min(min_turn(prob).g)))
         q, g, c = min_over_q(prob, grid[:, None], rollers.p[None, :], rollers.psi[None, :])
         _, _, (x_m, y_m, h) = turn_function(prob, grid[:, None], q)

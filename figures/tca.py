@@ -42,7 +42,7 @@ def plot_tca(design: Design, result: TcaResult, nominal: TcaResult | None = None
     ax_te.axhline(0.0, color="k", lw=0.5)
     ax_te.set_xlabel("worm angle phi1 (deg)")
     ax_te.set_ylabel("arcsec")
-    applied = ", ".join(f"{k}={v:g}" for k, v in result.errors.as_dict().items() if v) or "none"
+    applied = result.errors.text()
     shift = f", split shift {result.split_shift_mm:g} mm" if result.split_shift_mm else ""
     ax_te.set_title(f"transmission error and backlash (errors: {applied}{shift})", fontsize=9)
     ax_te.legend(fontsize=8, loc="best")

@@ -31,11 +31,13 @@ def counted_build(tmp_path_factory):
     from rollerworm.pipelines import build
 
     meshings, worm_meshes, models = [], [], []
-    real_mesh, real_worm, real_write = (
+    real_mesh, real_worm, real_write, real_tasks = (
         tessellation.BRepMesh_IncrementalMesh,
         audit.mesh_worm,
         build._write_meshes,
+        build._shared_tasks,
     )
+    shared: list = []
 
     def counting_mesh(shape, tolerance, *args):
         meshings.append((shape, tolerance))
@@ -44,6 +46,10 @@ def counted_build(tmp_path_factory):
     def recording_worm(*args, **kwargs):
         worm_meshes.append(real_worm(*args, **kwargs))
         return worm_meshes[-1]
+
+    def recording_tasks(*args):
+        shared.extend(real_tasks(*args))
+        return shared
 
     def recording_write(out, model, *args):
         models.append(model)
@@ -54,10 +60,14 @@ def counted_build(tmp_path_factory):
         mp.setattr(tessellation, "BRepMesh_IncrementalMesh", counting_mesh)
         mp.setattr(audit, "mesh_worm", recording_worm)
         mp.setattr(build, "_write_meshes", recording_write)
+        mp.setattr(build, "_shared_tasks", recording_tasks)
         told = []
         report = build.write_build(load_params(SAMPLE), out, 5.0, 0.01, FORMATS, told.append)
     assert len(told) == len(set(told)) == len(build.build_steps(FORMATS))  # the progress bar
-    assert 0 <= report["timings"]["parent_tasks"] <= 3  # the audit, worm.step, wheel.step
+    # the shared tasks (audit parts, worm.step, wheel figures and STEP) ran in either process:
+    # how many here depends on the machine's load
+    assert len(shared) >= 4
+    assert 0 <= report["timings"]["parent_tasks"] <= len(shared)
     for stage in ("checks", "preview", "step", "mesh", "stl", "3mf", "glb"):
         assert report["timings"][f"{stage}_s"] > 0
     return out, report, meshings, worm_meshes, models[0].worm_solid.shape

@@ -160,6 +160,33 @@ def test_wheel_phase_error_fails_as_interference_by_the_moment_arm(mesh_for):
     )
 
 
+def test_the_same_index_on_every_roller_is_a_wheel_phase_error(mesh_for):
+    # per-roller index errors, all 60 arcsec: every roller ahead by the same turn, which is
+    # what the wheel phase error does (a second route through the check's placement)
+    design = _design()
+    worm = mesh_for(SAMPLE)
+    indexed = check(design, worm, steps=STEPS, tolerance=TOL,
+                    errors={"roller_index": [60.0] * design.z2})  # fmt: skip
+    phased = check(design, worm, steps=STEPS, tolerance=TOL, phase_error_arcsec=60.0)
+    assert indexed.interference and phased.interference
+    assert np.allclose(indexed.step_backlash_arcsec, phased.step_backlash_arcsec, atol=1e-6)
+    for kind in phased.step_penetration_mm:
+        assert np.allclose(
+            indexed.step_penetration_mm[kind], phased.step_penetration_mm[kind], atol=1e-9
+        )
+        assert np.allclose(
+            indexed.step_volume_mm3[kind], phased.step_volume_mm3[kind], rtol=1e-6, atol=1e-9
+        )
+
+
+def test_radius_errors_that_differ_between_rollers_are_refused_by_the_check(mesh_for):
+    design = _design()
+    radii = [0.0] * design.z2
+    radii[4] = -0.005
+    with pytest.raises(ValueError, match=r'errors\["roller_radius"\] .* differs between rollers'):
+        check(design, mesh_for(SAMPLE), steps=STEPS, tolerance=TOL, errors={"roller_radius": radii})
+
+
 def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_for):
     design = _design(SPLIT)
     result = check(design, mesh_for(SPLIT), steps=STEPS, tolerance=TOL)
