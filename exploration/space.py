@@ -16,7 +16,6 @@ empty or reversed range, a step that does not divide its range or a malformed en
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,6 +23,7 @@ from typing import Any
 
 from ..geometry.errors import DesignError
 from ..geometry.params import DriveParams
+from ..geometry.toml_file import read_toml
 
 _FORMS = "use [lo, hi], {range = [lo, hi], step = s} or {choices = [...]}"
 
@@ -193,13 +193,5 @@ def load_space(path: str | Path, base: DriveParams) -> Space:
     Raises:
         DesignError: The file is missing, unreadable, not TOML, or not a valid space.
     """
-    path = Path(path)
-    try:
-        values = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise DesignError(f"--space {str(path)!r} does not exist", "--space") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise DesignError(f"--space {str(path)!r} cannot be read: {exc}", "--space") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise DesignError(f"--space {str(path)!r} is not valid TOML: {exc}", "--space") from None
+    values = read_toml(path, "--space", "--space")
     return space_from_mapping(values, base, str(path))

@@ -21,6 +21,7 @@ from typing import Any
 from .catalogue import NO_ROLLER, designations
 from .choices import BoreFeatureKind, Hand, Layout
 from .errors import DesignError
+from .toml_file import read_toml
 
 
 def _p(
@@ -294,15 +295,7 @@ def load_params(path: str | Path | None, overrides: Sequence[str] = ()) -> Drive
     """
     values: dict[str, Any] = {}
     if path is not None:
-        path = Path(path)
-        try:
-            values = tomllib.loads(path.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise DesignError(f"config file {str(path)!r} does not exist", None) from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise DesignError(f"config file {str(path)!r} cannot be read: {exc}", None) from None
-        except tomllib.TOMLDecodeError as exc:
-            raise DesignError(f"config file {str(path)!r} is not valid TOML: {exc}", None) from None
+        values = read_toml(path, "config file", None)
         nested = [k for k, v in values.items() if isinstance(v, dict)]
         if nested:
             raise DesignError(

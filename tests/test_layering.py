@@ -1,5 +1,5 @@
-"""The layers import one way: parallel -> geometry -> contact -> load -> machining -> cad ->
-checker -> export -> exploration -> figures -> pipelines -> cli (and the package face).
+"""The layers import one way: parallel -> geometry -> contact -> load -> machining -> tolerance ->
+cad -> checker -> export -> exploration -> figures -> pipelines -> cli (and the package face).
 
 Every module's imports are read from its source (``ast``), so a lazy import inside a function
 counts as much as one at the top. A layer may import from its own layer and the ones before it,
@@ -26,6 +26,7 @@ LAYERS = (
     "contact",
     "load",
     "machining",
+    "tolerance",
     "cad",
     "checker",
     "export",
@@ -41,6 +42,7 @@ THIRD_PARTY = {
     "contact": {"numpy"},
     "load": {"numpy"},
     "machining": {"numpy"},
+    "tolerance": {"numpy"},
     # contourpy's filled contours find the part of a groove face inside the blank (cad/trim.py)
     "cad": {"numpy", "contourpy", "OCP", "cadquery", "build123d"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
