@@ -25,6 +25,7 @@ nav:
       - load: commands/load.md
       - machine: commands/machine.md
       - explore: commands/explore.md
+      - tolerance: commands/tolerance.md
   - The model: model.md
   - Design rules: design-rules.md
   - Paper comparison: paper-comparison.md

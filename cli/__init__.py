@@ -1,5 +1,5 @@
-"""Command line: ``rollerworm info|build|check|analyze|sweep|tca|load|machine|explore ...``; one
-module per command.
+"""Command line: ``rollerworm info|build|check|analyze|sweep|tca|load|machine|explore|tolerance
+...``; one module per command.
 
 Every command takes a design file, ``--set key=value`` overrides and ``--quiet``. A user
 mistake (bad key, bad value, invalid design, unreadable file) prints one line on stderr and
@@ -15,7 +15,7 @@ from types import ModuleType
 
 from ..export.atomic import OutputError
 from ..geometry.errors import DesignError, InternalError, RollerwormError
-from . import analyze, build, check, explore, info, load, machine, sweep, tca
+from . import analyze, build, check, explore, info, load, machine, sweep, tca, tolerance
 
 # command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
 # (each imports its heavy packages inside ``run``, so building the parser stays light)
@@ -29,6 +29,7 @@ _COMMANDS: dict[str, tuple[ModuleType, str]] = {
     "load": (load, "load sharing, Hertz pressure, film, efficiency, roller life"),
     "machine": (machine, "4-axis G-code cutting the worm by the generating method"),
     "explore": (explore, "multi-objective design search on dask (optuna)"),
+    "tolerance": (tolerance, "Monte Carlo tolerance analysis on dask: backlash, TE, yields"),
 }
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import argparse
 
-from .options import check_out_dir, hold_out, number_option
+from .options import check_out_dir, cluster_choice, cluster_options, hold_out, number_option
 
 TRIALS_LIMIT = 100_000
 
@@ -45,17 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"objective (repeatable): {', '.join(OBJECTIVES)}; default "
         f"{' '.join(DEFAULT_OBJECTIVES)}",
     )
-    parser.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        help="existing dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)",
-    )
-    parser.add_argument(
-        "--workers",
-        type=int,
-        metavar="N",
-        help="worker processes of the local cluster (default: one per core)",
-    )
+    cluster_options(parser, "trials")
     parser.add_argument(
         "--verify",
         type=int,
@@ -92,27 +82,16 @@ def _count(value: int, option: str, lo: int, hi: int) -> int:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm explore``: search, rank, verify, write the files."""
-    from ..exploration.executor import check_scheduler_address
     from ..exploration.objectives import TrialSettings, parse_goals
     from ..exploration.search import STORAGE_FILE, SearchSpec, check_resumable
     from ..exploration.space import load_space
-    from ..geometry.errors import DesignError
 
     # every input is checked before the output folder is created
     trials = _count(args.trials, "--trials", 1, TRIALS_LIMIT)
     verify = _count(args.verify, "--verify", 0, trials)
     seed = _count(args.seed, "--seed", 0, 2**31 - 1)
     batch = _count(args.batch, "--batch", 1, 1000)
-    workers = None
-    if args.workers is not None:
-        if args.scheduler:
-            raise DesignError(
-                "--workers sets the local cluster's size; with --scheduler the "
-                "cluster's own workers run the trials",
-                "--workers",
-            )
-        workers = _count(args.workers, "--workers", 1, 256)
-    scheduler = check_scheduler_address(args.scheduler) if args.scheduler else None
+    scheduler, workers = cluster_choice(args, "trials")
     from ..load.analysis import LOAD_RANGES
 
     # the load objectives' operating point: the load analysis's own ranges

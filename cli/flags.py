@@ -41,6 +41,9 @@ FLAGS: dict[str, str] = {
     "verify": "--verify",
     "seed": "--seed",
     "batch": "--batch",
+    # tolerance
+    "samples": "--samples",
+    "targets": "--target",
     "torque": "--torque",
     "speed": "--speed",
     # analyze, build; every command writing a folder
@@ -49,9 +52,11 @@ FLAGS: dict[str, str] = {
     "out": "--out",
 }
 """Python argument -> option. One assembly error ``errors["NAME"]`` is ``--error NAME=VALUE``
-(:func:`render`); ``errors`` alone (an unknown error name) is ``--error``."""
+(:func:`render`), one target ``targets["NAME"]`` is ``--target NAME=VALUE``; ``errors`` alone
+(an unknown error name) is ``--error``."""
 
-_ERROR_KEY = re.compile(r'errors\["(\w+)"\]')
+_ERROR_KEY = re.compile(r'(errors|targets)\["(\w+)"\]')
+_KEYED = {"errors": "--error", "targets": "--target"}
 
 
 class NamedProblem(Protocol):
@@ -80,7 +85,7 @@ def render(exc: NamedProblem) -> str:
     """
     key = _ERROR_KEY.fullmatch(exc.argument)
     if key:
-        return f"--error {key[1]}={exc.shown_value} {exc.reason}"
+        return f"{_KEYED[key[1]]} {key[2]}={exc.shown_value} {exc.reason}"
     if exc.argument == "errors":
         from ..contact.errors import AssemblyErrors
 

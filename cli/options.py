@@ -242,3 +242,43 @@ def assembly_errors(args: argparse.Namespace) -> AssemblyErrors:
             (:func:`parse_errors`).
     """
     return parse_errors(getattr(args, "errors", []) or [])
+
+
+def cluster_options(parser: argparse.ArgumentParser, work: str) -> None:
+    """Add ``--scheduler ADDRESS`` and ``--workers N``: where ``work`` runs (the project's Dask
+    executor, :class:`rollerworm.exploration.executor.Executor`). Read back with
+    :func:`cluster_choice`."""
+    parser.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        help=f"existing dask scheduler running the {work}, e.g. tcp://10.0.0.5:8786 "
+        "(default: a local cluster)",
+    )
+    parser.add_argument(
+        "--workers",
+        type=int,
+        metavar="N",
+        help="worker processes of the local cluster (default: one per core)",
+    )
+
+
+def cluster_choice(args: argparse.Namespace, work: str) -> tuple[str | None, int | None]:
+    """``(scheduler, workers)`` of :func:`cluster_options`, checked.
+
+    Raises:
+        DesignError: Naming ``--workers`` when given with ``--scheduler`` or out of 1..256.
+        ArgumentError: Naming ``scheduler`` when it is not an address.
+    """
+    from ..exploration.executor import check_scheduler_address
+
+    workers = None
+    if args.workers is not None:
+        if args.scheduler:
+            raise DesignError(
+                "--workers sets the local cluster's size; with --scheduler the "
+                f"cluster's own workers run the {work}",
+                "--workers",
+            )
+        workers = int(number_option(args.workers, "--workers", 1, 256))
+    scheduler = check_scheduler_address(args.scheduler) if args.scheduler else None
+    return scheduler, workers

@@ -83,6 +83,7 @@ REL_TOL = 1e-9
 ABS_TOL = 1e-12
 QUICK_SAMPLE = "paper-a75-z20"
 SPACE_GLOB = "explore-*.toml"
+TOLERANCE_GLOB = "tolerances-*.toml"  # tolerance files, not designs
 OUT_MARK = "<OUT>"
 
 IGNORED_KEY = re.compile(
@@ -939,7 +940,8 @@ def prepare_inputs(samples: Path, inputs: Path, quick: bool) -> tuple[list[str],
     """Copy the sample designs and write the bad-input files both sides read.
 
     Args:
-        samples: The folder holding ``*.toml`` designs and the ``explore-*.toml`` space.
+        samples: The folder holding ``*.toml`` designs, the ``explore-*.toml`` space and the
+            ``tolerances-*.toml`` tolerance files.
         inputs: The folder to fill.
         quick: Only the paper sample.
 
@@ -955,7 +957,8 @@ def prepare_inputs(samples: Path, inputs: Path, quick: bool) -> tuple[list[str],
     (inputs / "bad").mkdir()
     for name, text in BAD_FILES.items():
         (inputs / "bad" / name).write_text(text, encoding="utf-8")
-    designs = sorted(p.stem for p in samples.glob("*.toml") if p not in spaces)
+    inputs_only = set(spaces) | set(samples.glob(TOLERANCE_GLOB))
+    designs = sorted(p.stem for p in samples.glob("*.toml") if p not in inputs_only)
     if quick:
         designs = [QUICK_SAMPLE]
     return designs, inputs / spaces[0].name

@@ -26,6 +26,7 @@ from rollerworm.pipelines.build import DEFAULT_FORMATS, build_files
 
 SAMPLE = Path(__file__).resolve().parent.parent / "samples" / "paper-a75-z20.toml"
 SPACE = SAMPLE.with_name("explore-a75-z20.toml")
+TOLERANCES = SAMPLE.with_name("tolerances-a75-z20.toml")
 
 # a process that takes the lock of argv[1] as "rollerworm build", says so, and waits
 HOLDER = textwrap.dedent(
@@ -152,13 +153,23 @@ def test_second_build_into_the_same_folder_is_refused_and_the_first_completes(tm
         ["analyze", "{sample}", "--out", "{out}"],
         ["sweep", "{sample}", "--param", "roller_radius", "--values", "6,7", "--out", "{out}"],
         ["explore", "{sample}", "--space", "{space}", "--trials", "2", "--out", "{out}"],
+        [
+            "tolerance",
+            "{sample}",
+            "--tolerances",
+            "{tolerances}",
+            "--samples",
+            "2",
+            "--out",
+            "{out}",
+        ],  # fmt: skip
     ],
     ids=lambda argv: argv[0],
 )
 def test_every_command_writing_a_folder_is_refused_while_it_is_held(held, capsys, argv):
     folder, holder = held
     before = _snapshot(folder)
-    filled = [a.format(sample=SAMPLE, out=folder, space=SPACE) for a in argv]
+    filled = [a.format(sample=SAMPLE, out=folder, space=SPACE, tolerances=TOLERANCES) for a in argv]
     assert main([*filled, "--quiet"]) == 2
     captured = capsys.readouterr()
     assert captured.err.splitlines() == [_refusal(folder, holder.pid)]

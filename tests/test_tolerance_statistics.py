@@ -111,10 +111,14 @@ def test_a_quantile_interval_covers_the_truth_and_shrinks_as_one_over_root_n():
         rng = np.random.default_rng(n)
         q = quantile(rng.normal(size=n), 0.99)
         assert q.low <= q.value <= q.high and q.samples == n
+        assert q.resolved and q.sampling_error is not None
         assert abs(q.value - truth) < 4 * q.sampling_error
         errors[n] = q.sampling_error
     # 16 times the samples: a quarter of the error (within the interval's own noise)
     assert errors[1000] / errors[16000] == pytest.approx(4.0, rel=0.35)
+    # too few samples for the 99 % quantile: the interval reaches beyond the sample
+    few = quantile(np.arange(8.0), 0.99)
+    assert not few.resolved and few.sampling_error is None and few.high == 7.0
     # the interval's coverage over many repeats is about 68 %
     rng = np.random.default_rng(0)
     hits = [

@@ -46,8 +46,11 @@ class Quantile:
     Attributes:
         p: The probability, 0..1.
         value: The quantile.
-        low, high: The interval's ends (order statistics), about 68 % confidence.
+        low, high: The interval's ends (order statistics), about 68 % confidence; the
+            sample's own end where the interval reaches beyond it.
         samples: How many samples it is of.
+        resolved: The interval lies inside the sample (its ranks are 1..N): too few samples
+            for a quantile this far out leave it open.
     """
 
     p: float
@@ -55,11 +58,13 @@ class Quantile:
     low: float
     high: float
     samples: int
+    resolved: bool = True
 
     @property
-    def sampling_error(self) -> float:
-        """Half the interval's width: the quantile's sampling error (one standard error)."""
-        return 0.5 * (self.high - self.low)
+    def sampling_error(self) -> float | None:
+        """Half the interval's width: the quantile's sampling error (one standard error);
+        ``None`` when the interval is open (:attr:`resolved`)."""
+        return 0.5 * (self.high - self.low) if self.resolved else None
 
 
 def quantile(values: FloatArray, p: float, z: float = 1.0) -> Quantile:
@@ -73,9 +78,11 @@ def quantile(values: FloatArray, p: float, z: float = 1.0) -> Quantile:
     if n == 0 or not 0.0 <= p <= 1.0:
         raise ValueError(f"quantile of {n} values at p = {p}")
     half = z * math.sqrt(n * p * (1 - p))
-    lo = min(max(math.floor(n * p - half), 0), n - 1)
-    hi = min(max(math.ceil(n * p + half) - 1, 0), n - 1)
-    return Quantile(p, float(np.quantile(x, p)), float(x[lo]), float(x[hi]), n)
+    lo_rank, hi_rank = math.floor(n * p - half), math.ceil(n * p + half) - 1
+    resolved = 0 <= lo_rank and hi_rank <= n - 1
+    lo = min(max(lo_rank, 0), n - 1)
+    hi = min(max(hi_rank, 0), n - 1)
+    return Quantile(p, float(np.quantile(x, p)), float(x[lo]), float(x[hi]), n, resolved)
 
 
 @dataclass(frozen=True)
