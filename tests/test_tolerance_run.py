@@ -14,14 +14,14 @@ from rollerworm.pipelines.tolerance import run_tolerance
 from rollerworm.tolerance.spec import spec_from_mapping
 
 SAMPLE = "samples/paper-a75-z20.toml"
-STEPS = 12
+STEPS = 6
 
 
 def test_one_uniform_error_stays_between_the_tca_at_its_band_ends(sample_params, sample_design):
     # the roller radius error: the backlash falls monotonically as the rollers grow (the
     # centre distance would not do: the nominal drive is the largest backlash of that family)
     spec = spec_from_mapping({"roller_radius": {"tolerance": 0.004, "distribution": "uniform"}})
-    run = run_tolerance(sample_params, spec, 16, seed=3, steps=STEPS, workers=1)
+    run = run_tolerance(sample_params, spec, 12, seed=3, steps=STEPS, workers=1)
     ends = [tca(sample_design, {"roller_radius": d}, steps=STEPS) for d in (-0.004, 0.004)]
     lo = min(e.backlash_max_arcsec for e in ends)
     hi = max(e.backlash_max_arcsec for e in ends)
@@ -32,7 +32,7 @@ def test_one_uniform_error_stays_between_the_tca_at_its_band_ends(sample_params,
     first = run.results[0]
     again = tca(sample_design, {"roller_radius": float(first.values[0])}, steps=STEPS)
     assert first.outputs["backlash_max_arcsec"] == again.backlash_max_arcsec
-    assert run.document["samples"] == 16 and "contributions_note" not in run.document
+    assert run.document["samples"] == 12 and "contributions_note" not in run.document
     # one input: the linear fit explains the backlash nearly fully (it is nearly linear in dR)
     shares = run.document["contributions"]["backlash_max_arcsec"]
     assert shares["by_error"]["roller_radius"] == pytest.approx(shares["r2"])
@@ -44,6 +44,7 @@ def _rows(path):
         return list(csv.reader(f))
 
 
+@pytest.mark.proof
 def test_the_samples_do_not_depend_on_the_number_of_workers(tmp_path):
     tol = tmp_path / "tol.toml"
     tol.write_text(

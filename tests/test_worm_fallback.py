@@ -64,24 +64,31 @@ def test_a_length_whose_half_sits_on_a_rounding_step_is_sewn():
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(cut), rel=1e-6)
 
 
+TANGENT = dict(
+    centre_distance=123.524,
+    worm_starts=1,
+    roller_count=40,
+    roller_radius=2.893,
+    throat_coefficient=0.2686,
+    hand="left",
+    layout="single",
+)
+"""Case 103 of the 1,000-design run (seed 2026): on the end plane z = -58.129 mm a trim curve
+leaves the outer circle nearly tangent to it, turning inward less than the circle's polyline
+chords; ordered by those chords, the face walk misordered the node and the worm fell back to
+the Boolean (8 of 143 random designs did)."""
+
+
 def test_a_trim_curve_nearly_tangent_to_the_end_circle_is_sewn():
-    # case 103 of the 1,000-design run (seed 2026): on the end plane z = -58.129 mm a trim curve
-    # leaves the outer circle nearly tangent to it, turning inward less than the circle's
-    # polyline chords; ordered by those chords, the face walk misordered the node and the worm
-    # fell back to the Boolean (8 of 143 random designs did)
-    values = dict(
-        centre_distance=123.524,
-        worm_starts=1,
-        roller_count=40,
-        roller_radius=2.893,
-        throat_coefficient=0.2686,
-        hand="left",
-        layout="single",
-    )
-    design = resolve(params_from_mapping(values))
-    worm = cad_worm.build_worm(design)
+    worm = cad_worm.build_worm(resolve(params_from_mapping(TANGENT)))
     assert worm.construction == "assembled from its faces"
     assert sf.is_valid(worm.shape)
+
+
+@pytest.mark.proof
+def test_the_worm_sewn_past_a_nearly_tangent_trim_curve_is_the_boolean_cut():
+    design = resolve(params_from_mapping(TANGENT))
+    worm = cad_worm.build_worm(design)
     cut = boolean_worm(design).shape
     assert sf.volume(worm.shape) == pytest.approx(sf.volume(cut), rel=1e-6)
 
