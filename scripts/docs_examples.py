@@ -105,7 +105,18 @@ EXAMPLES: tuple[Example, ...] = (
     ),
 )
 
-COMMANDS = ("info", "build", "check", "analyze", "sweep", "tca", "load", "machine", "explore")
+COMMANDS = (
+    "info",
+    "build",
+    "check",
+    "analyze",
+    "sweep",
+    "tca",
+    "load",
+    "machine",
+    "explore",
+    "tolerance",
+)
 # every command's --help, shown on its page as the option reference (argparse wraps at COLUMNS)
 EXAMPLES += tuple(Example(f"{command}-help", (command, "--help")) for command in COMMANDS)
 
