@@ -136,7 +136,7 @@ def step_clearance(
     k = np.rint((beta - phi2_0) / pitch)
     alpha = beta - phi2_0 - k * pitch
     j = np.mod(k, z2).astype(np.intp)
-    if placement is not None and (placement.index or placement.roller_index is not None):
+    if placement is not None and placement.indexed:
         alpha = alpha - placement.index_of(j)  # each roller sits its index error ahead
     d_axis = np.sqrt(np.maximum(rho * rho + a * a - 2 * a * rho * np.cos(alpha), 0.0))
 

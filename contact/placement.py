@@ -100,9 +100,14 @@ class Placement:
         )
 
     @property
+    def indexed(self) -> bool:
+        """Some roller sits away from its nominal place (an index error)."""
+        return bool(self.index) or self.roller_index is not None
+
+    @property
     def whole_turn(self) -> bool:
         """The rollers differ, so an analysis must cover a whole wheel turn, not one pitch."""
-        return bool(self.index) or self.roller_index is not None or self.roller_dR is not None
+        return self.indexed or self.roller_dR is not None
 
     def index_of(self, j: NDArray[np.intp]) -> NDArray[np.float64]:
         """How far each model roller ``j`` sits ahead of its nominal place, rad."""

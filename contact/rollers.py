@@ -91,12 +91,11 @@ def surface_turns(
     best = np.full(pitches * steps, np.inf)
     pick = np.full(pitches * steps, -1)
     model = np.full(pitches * steps, -1)
-    indexed = bool(placement.index) or placement.roller_index is not None
     for m in range(pitches):
         standing = np.mod(rollers.j - m, design.z2)
         items = np.arange(n) if radii is None else radii[standing] * n + np.arange(n)
         g = t.g[items]
-        if indexed:
+        if placement.indexed:
             g = g - prob.sign * placement.index_of(standing)
         b = np.full(steps, np.inf)
         np.minimum.at(b, rollers.step, g)

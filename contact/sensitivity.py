@@ -159,7 +159,6 @@ class LinearModel:
         steps, z2 = len(self.phi1), self.design.z2
         pitches = z2 if placement.whole_turn else 1  # as tca: every roller passes every place
         values = {**e.as_dict(), "roller_radius": placement.dR}
-        indexed = bool(placement.index) or placement.roller_index is not None
         te: dict[str, FloatArray] = {}
         for flank in FLANKS:
             sign = flank_sign(flank)
@@ -178,7 +177,7 @@ class LinearModel:
                     radius = np.asarray(placement.radius_error_of(standing))[:, None]
                     moved = turn + radius * self.coef[flank]["roller_radius"]
                     g = np.min(np.where(self.valid[flank], sign * moved, np.inf), axis=1)
-                if indexed:
+                if placement.indexed:
                     g = g - sign * placement.index_of(standing)
                 b = np.full(steps, np.inf)
                 np.minimum.at(b, self.step, g)
