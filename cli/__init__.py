@@ -1,5 +1,5 @@
 """Command line: ``rollerworm info|build|check|analyze|sweep|tca|load|machine|explore|tolerance
-|stiffness``; one module per command.
+|stiffness|probe-plan|inspect``; one module per command.
 
 Every command takes a design file, ``--set key=value`` overrides and ``--quiet``. A user
 mistake (bad key, bad value, invalid design, unreadable file) prints one line on stderr and
@@ -21,8 +21,10 @@ from . import (
     check,
     explore,
     info,
+    inspect,
     load,
     machine,
+    probe_plan,
     stiffness,
     sweep,
     tca,
@@ -43,6 +45,8 @@ _COMMANDS: dict[str, tuple[ModuleType, str]] = {
     "explore": (explore, "multi-objective design search on dask (optuna)"),
     "tolerance": (tolerance, "Monte Carlo tolerance analysis on dask: backlash, TE, yields"),
     "stiffness": (stiffness, "torque-twist loop: lost motion, backlash, torsional rigidity"),
+    "probe-plan": (probe_plan, "points a CMM touches on every worm flank, with the frame"),
+    "inspect": (inspect, "measured worm against the design: deviation maps, predicted drive"),
 }
 
 

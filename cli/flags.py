@@ -49,6 +49,13 @@ FLAGS: dict[str, str] = {
     # stiffness
     "points": "--points",
     "rigid": "--rigid",
+    # probe-plan, inspect
+    "margin": "--margin",
+    "probe_radius": "--probe-radius",
+    "register": "--register",
+    "degree": "--map-degree",
+    "far_mm": "--far",
+    "measured": "--measured",
     # analyze, build, stiffness; every command writing a folder
     "phi1_deg": "--phi1",
     "stl_tolerance": "--stl-tolerance",

@@ -69,6 +69,8 @@ class TurnProblem:
         psi: (n,) nominal wheel angle of each roller (index error included), rad.
         dR: (n,) radius error of each roller, mm; ``None``: the placement's, the same on every
             roller.
+        start: (n,) the worm start each roller meets (:attr:`.rollers.Rollers.start`); read
+            only for a measured worm (:attr:`.placement.Surface.deviation`).
     """
 
     design: Design
@@ -77,6 +79,7 @@ class TurnProblem:
     p: FloatArray
     psi: FloatArray
     dR: FloatArray | None = None
+    start: NDArray[np.intp] | None = None
 
     @property
     def sign(self) -> float:
@@ -105,6 +108,10 @@ def turn_function(
     r1 = env.flank_points(u, q, s.flank)
     rho_w = np.hypot(r1[..., 0], r1[..., 1])
     z1 = r1[..., 2]
+    if s.deviation is not None:  # material added moves the flank against its normal
+        start = 0 if prob.start is None else prob.start
+        dev = s.deviation.value(s.section, s.flank, start, u, q)
+        r1 = r1 - dev[..., None] * env.flank_normals(u, q, s.flank)
     pn = turned_about_axis(r1, -np.asarray(p))
     pn[..., 2] += s.shift
     x = pl.to_wheel(pn)

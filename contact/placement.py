@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 from ..geometry.choices import Layout
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
+from ..geometry.flank_maps import WormDeviation
 from ..geometry.limits import END_MARGIN
 from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors
@@ -153,6 +154,8 @@ class Surface:
         z_lo, z_hi: Axial extent of the section in the worm frame (model), before any shift, mm.
         shift: Axial shift of the section (worm error, and the split shift for section B), mm.
         passive: The flank is a split section's relieved flank.
+        deviation: A measured worm's deviation maps (the flank is eq. (22) with ``offset``
+            moved by them along its normal), ``None`` for the worm as designed.
     """
 
     flank: str
@@ -162,17 +165,26 @@ class Surface:
     z_hi: float
     shift: float
     passive: bool
+    deviation: WormDeviation | None = None
 
 
-def worm_surfaces(design: Design, placement: Placement, split_shift: float = 0.0) -> list[Surface]:
+def worm_surfaces(
+    design: Design,
+    placement: Placement,
+    split_shift: float = 0.0,
+    deviation: WormDeviation | None = None,
+) -> list[Surface]:
     """Every worm flank that a roller can meet, with its section, offset and shift.
 
     Args:
         design: The drive.
         placement: The model-frame error motion (its ``dz`` shifts the whole worm).
         split_shift: Physical axial shift of split section B against section A, + = ``+z``, mm.
+        deviation: A measured worm: its flanks are eq. (22) with the split relief but without
+            the print clearance (a measurement states where the flank is), moved by the maps.
     """
     h = design.hand
+    clearance = design.params.print_clearance if deviation is not None else 0.0
     out: list[Surface] = []
     for index, ((lo, hi), offsets) in enumerate(design.sections()):
         if h < 0:
@@ -180,9 +192,8 @@ def worm_surfaces(design: Design, placement: Placement, split_shift: float = 0.0
         shift = placement.dz + (h * split_shift if index == 1 else 0.0)
         for flank in FLANKS:
             passive = design.layout == Layout.SPLIT and flank != FLANKS[index]
-            out.append(
-                Surface(flank, index, float(offsets.get(flank, 0.0)), lo, hi, shift, passive)
-            )
+            offset = float(offsets.get(flank, 0.0)) - clearance
+            out.append(Surface(flank, index, offset, lo, hi, shift, passive, deviation))
     return out
 
 

@@ -8,13 +8,14 @@ worm surface against all of them (:mod:`.gap`) and picks, per step, the roller t
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..geometry.choices import flank_sign
 from ..geometry.design import Design
+from ..geometry.flank_maps import WormDeviation
 from ..geometry.meshing import reach_angle
 from .gap import Turn, TurnProblem, min_turn
 from .placement import Placement, Surface
@@ -32,12 +33,16 @@ class Rollers:
         j: (n,) model roller index of each pair.
         p: (n,) worm angle at which roller 0 stands where the roller stands, rad.
         psi: (n,) nominal wheel angle of the roller (index error included), rad.
+        start: (n,) the worm start whose groove the roller stands in at its step of the first
+            pitch: the flank the roller meets is start 0's turned by ``phi1 - p = 2 pi start /
+            Z1`` (mod ``2 pi``); in pitch ``m`` it is ``start + m`` (mod Z1).
     """
 
     step: NDArray[np.intp]
     j: NDArray[np.intp]
     p: NDArray[np.float64]
     psi: NDArray[np.float64]
+    start: NDArray[np.intp]
 
     @classmethod
     def of(
@@ -50,7 +55,23 @@ class Rollers:
         k, j = np.nonzero(np.abs(phi2) <= reach_angle(design) + REACH_MARGIN)
         nominal = phi2[k, j]
         index = 0.0 if placement is None else placement.index_of(j)
-        return cls(k, j, nominal / design.i21, nominal + index)
+        p = nominal / design.i21
+        start = np.mod(np.rint((phi1[k] - p) * design.z1 / (2 * math.pi)), design.z1)
+        return cls(k, j, p, nominal + index, start.astype(np.intp))
+
+
+def analysis_pitches(design: Design, placement: Placement, deviation: WormDeviation | None) -> int:
+    """Wheel pitches an analysis must cover so that the state repeats.
+
+    One pitch for the worm as designed and identical rollers; a whole wheel turn (``Z2``) when
+    the rollers differ (:attr:`~.placement.Placement.whole_turn`); a whole worm turn (``Z1``)
+    when a measured worm's starts differ (:attr:`WormDeviation.per_start`); both: their least
+    common multiple.
+    """
+    pitches = design.z2 if placement.whole_turn else 1
+    if deviation is not None and deviation.per_start:
+        pitches = math.lcm(pitches, design.z1)
+    return pitches
 
 
 RADIUS_NODES = 3
@@ -96,6 +117,7 @@ def _own_radius_turns(
     rollers: Rollers,
     steps: int,
     pitches: int,
+    start: NDArray[np.intp],
 ) -> tuple[Turn, list[NDArray[np.float64]], NDArray[np.intp]]:
     """Every item's turn at the radius of the roller standing there, pitch by pitch.
 
@@ -120,6 +142,7 @@ def _own_radius_turns(
             np.tile(rollers.p, len(nodes)),
             np.tile(rollers.psi, len(nodes)),
             np.repeat(nodes, n),
+            np.tile(start, len(nodes)),
         )
     )
     if len(np.unique(radii)) <= RADIUS_NODES:  # every radius solved: nothing to interpolate
@@ -143,7 +166,9 @@ def _own_radius_turns(
     m_idx, k_idx = np.nonzero(which)
     own = radii[np.mod(rollers.j[k_idx] - m_idx, design.z2)]
     exact = min_turn(
-        TurnProblem(design, placement, surface, rollers.p[k_idx], rollers.psi[k_idx], own)
+        TurnProblem(
+            design, placement, surface, rollers.p[k_idx], rollers.psi[k_idx], own, start[k_idx]
+        )
     )
     items = np.full((pitches, n), -1)
     items[m_idx, k_idx] = np.arange(len(k_idx))
@@ -175,21 +200,61 @@ def surface_turns(
     ``m`` is model roller ``j - m`` (mod Z2), whose index error shifts its turn exactly by the
     error; with per-roller radius errors the first pitch's rollers are solved at the radii of
     :func:`radius_nodes`, and each pitch takes the turn of the radius of the roller standing
-    there (interpolated when more than three radii differ).
+    there (interpolated when more than three radii differ). On a measured worm whose starts
+    differ (:attr:`WormDeviation.per_start`) the rollers of pitch ``m`` stand in start
+    ``start + m`` (mod Z1): the first pitch is solved once per start and each pitch takes its
+    own.
 
     Returns:
         ``(best, pick, turn, model_roller)``: ``best`` (pitches * steps,) smallest ``g`` (rad),
         ``pick`` the item index making it (-1 none), the :class:`~.gap.Turn` of the items
-        (radius after radius, when the radii differ), and the model roller index of the picked
-        item per step (with interpolated radii, ``turn`` holds the nearest node's contact).
+        (radius after radius, when the radii differ; start after start on such a measured
+        worm), and the model roller index of the picked item per step (with interpolated
+        radii, ``turn`` holds the nearest node's contact).
     """
+    dev = surface.deviation
+    if dev is None or not dev.per_start:
+        return _surface_turns(design, placement, surface, rollers, steps, pitches, rollers.start)
+    parts = [
+        _surface_turns(
+            design, placement, surface, rollers, steps, pitches, np.mod(rollers.start + k, dev.z1)
+        )
+        for k in range(min(dev.z1, pitches))
+    ]
+    offsets = np.cumsum([0] + [len(part[2].g) for part in parts])
+    best = np.full(pitches * steps, np.inf)
+    pick = np.full(pitches * steps, -1)
+    model = np.full(pitches * steps, -1)
+    for m in range(pitches):
+        k = m % dev.z1
+        sl = slice(m * steps, (m + 1) * steps)
+        b, pk, _, md = parts[k]
+        best[sl], model[sl] = b[sl], md[sl]
+        pick[sl] = np.where(pk[sl] >= 0, pk[sl] + offsets[k], -1)
+    turns = [part[2] for part in parts]
+    joined = Turn(*(np.concatenate([getattr(t, f.name) for t in turns]) for f in fields(Turn)))
+    return best, pick, joined, model
+
+
+def _surface_turns(
+    design: Design,
+    placement: Placement,
+    surface: Surface,
+    rollers: Rollers,
+    steps: int,
+    pitches: int,
+    start: NDArray[np.intp],
+) -> SurfaceTurns:
+    """:func:`surface_turns` with the first pitch's rollers standing in worm start ``start``."""
     n = len(rollers.j)
     if placement.roller_dR is None:
-        t = min_turn(TurnProblem(design, placement, surface, rollers.p, rollers.psi))
+        t = min_turn(TurnProblem(design, placement, surface, rollers.p, rollers.psi, None, start))
         g_of = [t.g] * pitches
         items = np.tile(np.arange(n), (pitches, 1))
     else:
-        t, g_of, items = _own_radius_turns(design, placement, surface, rollers, steps, pitches)
+        t, g_of, items = _own_radius_turns(
+            design, placement, surface, rollers, steps, pitches, start
+        )
     sign = flank_sign(surface.flank)
     best = np.full(pitches * steps, np.inf)
     pick = np.full(pitches * steps, -1)

@@ -20,10 +20,11 @@ from ..geometry.arrays import FloatArray
 from ..geometry.choices import flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
+from ..geometry.flank_maps import WormDeviation
 from ..geometry.units import ARCSEC
 from .errors import AssemblyErrors
 from .placement import Placement, worm_surfaces
-from .rollers import Rollers, surface_turns
+from .rollers import Rollers, analysis_pitches, surface_turns
 
 Turns = dict[str, FloatArray]
 """Flank -> signed turn per step (rad)."""
@@ -41,10 +42,11 @@ def _section_turns(
     shift: float,
     section: int,
     pitches: int,
+    deviation: WormDeviation | None = None,
 ) -> Turns:
     """Flank -> signed turn (rad) per step to first contact on one section's flanks."""
     out = {}
-    for s in worm_surfaces(design, placement, shift):
+    for s in worm_surfaces(design, placement, shift, deviation):
         if s.section != section:
             continue
         best, _, _, _ = surface_turns(design, placement, s, rollers, steps, pitches)
@@ -53,7 +55,11 @@ def _section_turns(
 
 
 def backlash_of_shift(
-    design: Design, errors: AssemblyErrors, steps: int, fixed: Turns | None = None
+    design: Design,
+    errors: AssemblyErrors,
+    steps: int,
+    fixed: Turns | None = None,
+    deviation: WormDeviation | None = None,
 ) -> Callable[[float], FloatArray]:
     """A function ``shift (mm) -> backlash per step (arcsec)`` for a split design.
 
@@ -63,18 +69,19 @@ def backlash_of_shift(
         steps: Worm angles per wheel pitch.
         fixed: Section A's flank -> signed turn per step (rad), if already solved; section A
             does not move, so each call solves section B's flanks only.
+        deviation: A measured worm's deviation maps (:func:`.tca.tca`'s ``worm_deviation``).
     """
     placement = Placement.of(design, errors)
-    pitches = design.z2 if placement.whole_turn else 1
+    pitches = analysis_pitches(design, placement, deviation)
     phi1 = np.arange(steps) * (2 * math.pi / design.z1) / steps
     rollers = Rollers.of(design, phi1)
     if fixed is None:
-        fixed = _section_turns(design, placement, rollers, steps, 0.0, 0, pitches)
+        fixed = _section_turns(design, placement, rollers, steps, 0.0, 0, pitches, deviation)
 
     section_a = fixed
 
     def backlash(shift: float) -> FloatArray:
-        moved = _section_turns(design, placement, rollers, steps, shift, 1, pitches)
+        moved = _section_turns(design, placement, rollers, steps, shift, 1, pitches, deviation)
         return _backlash(section_a, moved)
 
     return backlash
@@ -132,6 +139,7 @@ def zero_backlash_shift(
     steps: int,
     shift: float,
     sections: dict[tuple[int, str], FloatArray],
+    deviation: WormDeviation | None = None,
 ) -> tuple[float, tuple[float, float]]:
     """The shift of section B that takes the largest backlash to zero, and the band.
 
@@ -141,6 +149,7 @@ def zero_backlash_shift(
         steps: Worm angles per wheel pitch.
         shift: The shift at which ``sections`` were solved, mm.
         sections: (section, flank) -> signed turn per step (rad) at ``shift``.
+        deviation: A measured worm's deviation maps, ``None`` for the worm as designed.
 
     Returns:
         ``(s_zero, (s_overlap, s_zero))`` in mm: the shift with largest backlash 0, and the
@@ -148,6 +157,6 @@ def zero_backlash_shift(
     """
     fixed: dict[str, FloatArray] = {f: sections[(0, f)] for f in FLANKS}
     moved: dict[str, FloatArray] = {f: sections[(1, f)] for f in FLANKS}
-    func = backlash_of_shift(design, errors, steps, fixed)
+    func = backlash_of_shift(design, errors, steps, fixed, deviation)
     s_zero, s_overlap = _roots(func, shift, _backlash(fixed, moved))
     return s_zero, (s_overlap, s_zero)

@@ -28,6 +28,7 @@ from ..geometry.choices import Layout, flank_sign
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.errors import ArgumentError
+from ..geometry.flank_maps import WormDeviation
 from ..geometry.limits import END_MARGIN
 from ..geometry.numbers import Range, number_problem
 from ..geometry.params import DriveParams
@@ -46,7 +47,7 @@ from .gap import (
     u_grid,
 )
 from .placement import Placement, Surface, worm_surfaces
-from .rollers import Rollers, surface_turns
+from .rollers import Rollers, analysis_pitches, surface_turns
 from .split import zero_backlash_shift
 
 DEFAULT_STEPS = 360
@@ -290,6 +291,7 @@ def tca(
     steps: int = DEFAULT_STEPS,
     split_shift: float = 0.0,
     find_shift: bool = True,
+    worm_deviation: WormDeviation | None = None,
 ) -> TcaResult:
     """Tooth contact analysis of ``design`` under assembly ``errors`` over one wheel pitch.
 
@@ -304,6 +306,10 @@ def tca(
         split_shift: Axial shift of split section B against section A, mm, + = ``+z``
             (physical); must be 0 for a single worm.
         find_shift: Split layout: also find the zero-backlash shift (a few more solves).
+        worm_deviation: A measured worm's flank deviation maps (``rollerworm inspect``): the
+            analysis runs on eq. (22) (with the split relief, without the print clearance)
+            moved by them along the normal; a whole worm turn (``Z1`` pitches) when its starts
+            differ. ``None``: the worm as designed.
 
     Returns:
         The frozen :class:`TcaResult`.
@@ -319,10 +325,10 @@ def tca(
     steps = check_steps(steps)
     split_shift = check_split_shift(split_shift, design.layout)
     placement = Placement.of(design, errors)
-    pitches = design.z2 if placement.whole_turn else 1
+    pitches = analysis_pitches(design, placement, worm_deviation)
     phi1 = np.arange(steps * pitches) * (2 * math.pi / design.z1) / steps
     rollers = Rollers.of(design, phi1[:steps])
-    surfaces = worm_surfaces(design, placement, split_shift)
+    surfaces = worm_surfaces(design, placement, split_shift, worm_deviation)
     solved = _per_flank(design, placement, surfaces, rollers, steps, pitches)
 
     te: dict[str, FloatArray] = {}
@@ -357,7 +363,7 @@ def tca(
     shift_range: tuple[float, float] | None = None
     if design.layout == Layout.SPLIT and find_shift:
         zero_shift, shift_range = zero_backlash_shift(
-            design, errors, steps, split_shift, solved.sections
+            design, errors, steps, split_shift, solved.sections, worm_deviation
         )
     return TcaResult(
         phi1,

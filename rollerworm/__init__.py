@@ -44,6 +44,10 @@ if TYPE_CHECKING:  # the names below load on first use (__getattr__)
     from .geometry.params import DriveParams, load_params, params_from_mapping
     from .geometry.rules import resolve
     from .geometry.summary import describe
+    from .inspection.inspect import InspectionResult, inspect
+    from .inspection.measured import read_measured
+    from .inspection.plan import ProbePlan, probe_plan
+    from .inspection.registration import Register
     from .load.analysis import LoadResult, load_analysis
     from .load.stiffness import StiffnessResult, stiffness
     from .machining.options import CuttingOptions
@@ -64,6 +68,12 @@ _NUMPY_NAMES = {
     "params_from_mapping": ("geometry.params", "params_from_mapping"),
     "resolve": ("geometry.rules", "resolve"),
     "describe": ("geometry.summary", "describe"),
+    "InspectionResult": ("inspection.inspect", "InspectionResult"),
+    "inspect": ("inspection.inspect", "inspect"),
+    "read_measured": ("inspection.measured", "read_measured"),
+    "ProbePlan": ("inspection.plan", "ProbePlan"),
+    "probe_plan": ("inspection.plan", "probe_plan"),
+    "Register": ("inspection.registration", "Register"),
     "LoadResult": ("load.analysis", "LoadResult"),
     "load_analysis": ("load.analysis", "load_analysis"),
     "StiffnessResult": ("load.stiffness", "StiffnessResult"),
@@ -94,17 +104,23 @@ __all__ = [
     "DesignError",
     "DriveParams",
     "Envelope",
+    "InspectionResult",
     "InternalError",
     "LoadResult",
+    "ProbePlan",
+    "Register",
     "RollerwormError",
     "StiffnessResult",
     "TcaResult",
     "Toolpath",
     "describe",
+    "inspect",
     "load_analysis",
     "load_params",
     "params_from_mapping",
     "plan_machining",
+    "probe_plan",
+    "read_measured",
     "resolve",
     "stiffness",
     "tca",
@@ -120,6 +136,7 @@ def _modules() -> dict[str, Any]:
     """The modules of the numpy layers' public names, by their names in :data:`_NUMPY_NAMES`."""
     from .contact import errors, tca
     from .geometry import design, envelope, params, rules, summary
+    from .inspection import inspect, measured, plan, registration
     from .load import analysis, stiffness
     from .machining import options, toolpath
 
@@ -131,6 +148,10 @@ def _modules() -> dict[str, Any]:
         "geometry.params": params,
         "geometry.rules": rules,
         "geometry.summary": summary,
+        "inspection.inspect": inspect,
+        "inspection.measured": measured,
+        "inspection.plan": plan,
+        "inspection.registration": registration,
         "load.analysis": analysis,
         "load.stiffness": stiffness,
         "machining.options": options,

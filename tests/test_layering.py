@@ -1,5 +1,6 @@
 """The layers import one way: parallel -> geometry -> contact -> load -> machining -> tolerance ->
-cad -> checker -> export -> exploration -> figures -> pipelines -> cli (and the package face).
+inspection -> cad -> checker -> export -> exploration -> figures -> pipelines -> cli (and the
+package face).
 
 Every module's imports are read from its source (``ast``), so a lazy import inside a function
 counts as much as one at the top. A layer may import from its own layer and the ones before it,
@@ -27,6 +28,7 @@ LAYERS = (
     "load",
     "machining",
     "tolerance",
+    "inspection",
     "cad",
     "checker",
     "export",
@@ -43,6 +45,8 @@ THIRD_PARTY = {
     "load": {"numpy"},
     "machining": {"numpy"},
     "tolerance": {"numpy"},
+    # scipy's k-d tree finds the nearest flank samples; trimesh reads a scanned PLY/STL
+    "inspection": {"numpy", "scipy", "trimesh"},
     # contourpy's filled contours find the part of a groove face inside the blank (cad/trim.py)
     "cad": {"numpy", "contourpy", "OCP", "cadquery", "build123d"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
