@@ -27,6 +27,8 @@ nav:
       - explore: commands/explore.md
       - tolerance: commands/tolerance.md
       - stiffness: commands/stiffness.md
+      - probe-plan: commands/probe-plan.md
+      - inspect: commands/inspect.md
   - The model: model.md
   - Design rules: design-rules.md
   - Paper comparison: paper-comparison.md

@@ -166,10 +166,10 @@ def _print(r, sections: int) -> None:
             )
     for s in r.starts:
         where = f"section {'AB'[s.section]} " if sections > 1 else ""
+        index = f"index error {s.index_error_arcsec:+.1f} arcsec, " if r.deviation.z1 > 1 else ""
         print(
             f"  {where}start {s.start}: cutter radius error {s.cutter_radius_error_um:+.2f} um, "
-            f"index error {s.index_error_arcsec:+.1f} arcsec, lead error "
-            f"{s.lead_error_um_per_turn:+.2f} um/turn"
+            f"{index}lead error {s.lead_error_um_per_turn:+.2f} um/turn"
         )
     p, n = r.predicted, r.nominal
     print(

@@ -79,11 +79,15 @@ def plan_note(design: Design, plan: ProbePlan) -> str:
         "on it.",
         "- **Angle (tertiary datum C)**: x axis through the worm as built by `rollerworm build` "
         "(its STEP is in this frame). With `rollerworm inspect --register full` (the default) "
-        "the angle and the axial position need only be rough (within a few degrees and a few "
-        "tenths of a mm): the fit finds them. With `--register axis` the axis is fitted and "
+        "the angle and the axial position need only be rough (within 10 degrees and 3 mm: "
+        "measured on the sample; 20 degrees and 5 mm are too far): the fit finds them. With `--register axis` the axis is fitted and "
         "datums B and C are taken as measured; with `--register none` all three are.",
-        f"- Units mm; right-handed frame. Each start k is start 0 turned by 360 k / {design.z1} "
-        "deg about z.",
+        "- Units mm; right-handed frame."
+        + (
+            f" Each start k is start 0 turned by 360 k / {design.z1} deg about z."
+            if design.z1 > 1
+            else ""
+        ),
         "",
         "## Points",
         "",
@@ -107,10 +111,11 @@ def plan_note(design: Design, plan: ProbePlan) -> str:
         lines.append(f"| {key_text(key, sections)} | {n} | {gap:.2f} | {plan.condition[key]:.1f} |")
     lines += [
         "",
-        "The points are chosen by farthest-point sampling over the admissible part of each "
-        "flank's working zone (the roller body, wheel angles within reach): the largest gap "
-        "shrinks as 1/sqrt(points), and the conditioning (1 is ideal) says how well the points "
-        "pin down the deviation map `inspect` fits (a Legendre polynomial over u and q).",
+        "The points lie in rows of constant u over the admissible part of each flank's "
+        "working zone (the roller body, wheel angles within reach), at least three rows, each "
+        "row's points evenly along its length: the largest gap shrinks as 1/sqrt(points), and "
+        "the conditioning (1 is ideal) says how well the points pin down the deviation map "
+        "`inspect` fits (a Legendre polynomial over u and q).",
         "",
         "Columns: " + ", ".join(f"`{c}`" for c in PLAN_COLUMNS) + ". `section` is `-` on a "
         "single worm, `A` or `B` on a split one; `u_mm`, `q_rad` are the point's flank "

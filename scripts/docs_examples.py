@@ -94,6 +94,21 @@ EXAMPLES: tuple[Example, ...] = (
         ),
         proof=True,
     ),
+    Example("probe-plan", ("probe-plan", SAMPLE, "--out", "{out}"), proof=True),
+    Example(
+        "inspect",
+        (
+            "inspect",
+            SAMPLE,
+            "--measured",
+            "samples/measured-a75-z20.csv",
+            "--probe-radius",
+            "1",
+            "--out",
+            "{out}",
+        ),
+        proof=True,
+    ),
     Example(
         "sweep",
         ("sweep", SAMPLE, "--param", "roller_radius", "--values", "5:8:1", "--out", "{out}"),
@@ -132,6 +147,8 @@ COMMANDS = (
     "explore",
     "tolerance",
     "stiffness",
+    "probe-plan",
+    "inspect",
 )
 # every command's --help, shown on its page as the option reference (argparse wraps at COLUMNS)
 EXAMPLES += tuple(Example(f"{command}-help", (command, "--help")) for command in COMMANDS)

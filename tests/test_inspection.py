@@ -142,6 +142,7 @@ def _write_measured(path, plan_csv, points, blank=()):
             w.writerow(r + (["", "", ""] if k in blank else [f"{x:.6f}" for x in p]))
 
 
+@pytest.mark.proof
 def test_the_command_line_loop_plan_measure_inspect(tmp_path, design, plan, capsys):
     assert main(["probe-plan", str(SAMPLE), "--out", str(tmp_path / "plan"), "--quiet"]) == 0
     plan_csv = tmp_path / "plan" / "probe_plan.csv"
