@@ -15,9 +15,7 @@ import argparse
 import json
 
 from ..geometry.flank_maps import DEFAULT_DEGREE
-from ..inspection.inspect import DEFAULT_FAR_MM
-from ..inspection.plan import DEFAULT_MARGIN_MM
-from ..inspection.registration import Register
+from ..inspection.defaults import DEFAULT_FAR_MM, DEFAULT_MARGIN_MM, Register
 from .options import assembly_errors, check_out_dir, error_option, hold_out
 
 
@@ -93,7 +91,7 @@ def run(args: argparse.Namespace, params) -> int:
     from ..checker.defaults import CHECK_RANGES
     from ..contact.tca import check_split_shift, check_steps
     from ..geometry.errors import ArgumentError
-    from ..inspection.inspect import INSPECT_RANGES
+    from ..inspection.defaults import INSPECT_RANGES
     from ..pipelines.inspection import inspect_document, run_inspect
 
     def whole(text, name):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..inspection.plan import DEFAULT_MARGIN_MM, DEFAULT_POINTS, DEFAULT_PROBE_RADIUS_MM
+from ..inspection.defaults import DEFAULT_MARGIN_MM, DEFAULT_POINTS, DEFAULT_PROBE_RADIUS_MM
 from .options import check_out_dir, hold_out
 
 
@@ -39,7 +39,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm probe-plan``: make the plan, write its files."""
-    from ..inspection.plan import PLAN_RANGES
+    from ..inspection.defaults import PLAN_RANGES
     from ..pipelines.inspection import run_probe_plan
 
     points = PLAN_RANGES["points"].check(args.points, "points")

@@ -37,36 +37,25 @@ from ..geometry.arrays import FloatArray
 from ..geometry.design import Design
 from ..geometry.errors import ArgumentError, DesignError
 from ..geometry.flank_maps import DEFAULT_DEGREE, FlankKey, FlankMap, WormDeviation, term_count
-from ..geometry.numbers import Range
 from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
+from .defaults import DEFAULT_FAR_MM, DEFAULT_MARGIN_MM, INSPECT_RANGES, Register
 from .edges import FlankSamples, sample_flank
 from .equivalent import StartErrors, shape_columns, start_errors
 from .feet import feet
 from .flanks import NominalFlank, key_text, nominal_flanks
 from .measured import Measured
-from .plan import DEFAULT_MARGIN_MM
-from .registration import Register, RigidMotion, gauss_newton_step
+from .registration import RigidMotion, gauss_newton_step
 
 OUTLIER_K = 5.0
 """Residuals farther than this many robust standard deviations from the median are outliers."""
 NOISE_FLOOR_MM = 1e-4
 """The robust standard deviation is taken as at least this (mm), so a perfect measurement keeps
 its points."""
-DEFAULT_FAR_MM = 1.0
-"""A point farther than this from its flank after registration is not on it, mm."""
 PLAN_MATCH_MM = 1e-3
 """A plan row's nominal point must lie this close to the design's flank at its ``(u, q)``, mm."""
 MAX_ROUNDS = 8
 _GN_ITERATIONS = 60
-
-INSPECT_RANGES = {
-    "probe_radius": Range(0.0, 10.0, unit="mm"),
-    "degree": Range(0, 8),
-    "margin": Range(0.0, 10.0, unit="mm"),
-    "far_mm": Range(0.0, 100.0, lo_open=True, unit="mm"),
-}
-"""Allowed values of :func:`inspect`'s numeric arguments."""
 
 
 class Status:

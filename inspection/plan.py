@@ -25,24 +25,10 @@ from scipy.spatial import cKDTree
 from ..geometry.arrays import FloatArray
 from ..geometry.design import Design
 from ..geometry.errors import ArgumentError
-from ..geometry.flank_maps import DEFAULT_DEGREE, FlankKey, FlankMap, term_count
-from ..geometry.numbers import Range
+from ..geometry.flank_maps import DEFAULT_DEGREE, FlankKey, FlankMap
+from .defaults import DEFAULT_MARGIN_MM, DEFAULT_POINTS, DEFAULT_PROBE_RADIUS_MM, PLAN_RANGES
 from .edges import FlankSamples, sample_flank
 from .flanks import NominalFlank, key_text, nominal_flanks
-
-DEFAULT_POINTS = 60
-"""Points per flank of each start and section unless stated."""
-DEFAULT_MARGIN_MM = 0.5
-DEFAULT_PROBE_RADIUS_MM = 1.0
-"""A 2 mm ruby ball, the common CMM stylus for gear flanks."""
-
-PLAN_RANGES = {
-    "points": Range(term_count(DEFAULT_DEGREE), 5000),
-    "margin": Range(0.0, 10.0, unit="mm"),
-    "probe_radius": Range(0.0, 10.0, unit="mm"),
-}
-"""Allowed values of :func:`probe_plan`'s arguments (``points`` per flank: enough for the
-deviation map's coefficients)."""
 
 
 @dataclass(frozen=True)

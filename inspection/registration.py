@@ -26,21 +26,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import StrEnum
 
 import numpy as np
 
 from ..geometry.arrays import FloatArray
 from ..geometry.units import ARCSEC
-
-
-class Register(StrEnum):
-    """Which rigid degrees of freedom of the measured part are fitted."""
-
-    NONE = "none"
-    AXIS = "axis"
-    FULL = "full"
-
+from .defaults import Register
 
 # columns of the Jacobian (w_x, w_y, w_z, t_x, t_y, t_z) fitted by each mode
 DEGREES = {Register.NONE: (), Register.AXIS: (0, 1, 3, 4), Register.FULL: (0, 1, 2, 3, 4, 5)}

@@ -80,8 +80,9 @@ def plan_note(design: Design, plan: ProbePlan) -> str:
         "- **Angle (tertiary datum C)**: x axis through the worm as built by `rollerworm build` "
         "(its STEP is in this frame). With `rollerworm inspect --register full` (the default) "
         "the angle and the axial position need only be rough (within 10 degrees and 3 mm: "
-        "measured on the sample; 20 degrees and 5 mm are too far): the fit finds them. With `--register axis` the axis is fitted and "
-        "datums B and C are taken as measured; with `--register none` all three are.",
+        "measured on the sample; 20 degrees and 5 mm are too far): the fit finds them. With "
+        "`--register axis` the axis is fitted and datums B and C are taken as measured; with "
+        "`--register none` all three are.",
         "- Units mm; right-handed frame."
         + (
             f" Each start k is start 0 turned by 360 k / {design.z1} deg about z."

@@ -44,10 +44,10 @@ if TYPE_CHECKING:  # the names below load on first use (__getattr__)
     from .geometry.params import DriveParams, load_params, params_from_mapping
     from .geometry.rules import resolve
     from .geometry.summary import describe
+    from .inspection.defaults import Register
     from .inspection.inspect import InspectionResult, inspect
     from .inspection.measured import read_measured
     from .inspection.plan import ProbePlan, probe_plan
-    from .inspection.registration import Register
     from .load.analysis import LoadResult, load_analysis
     from .load.stiffness import StiffnessResult, stiffness
     from .machining.options import CuttingOptions
@@ -73,7 +73,7 @@ _NUMPY_NAMES = {
     "read_measured": ("inspection.measured", "read_measured"),
     "ProbePlan": ("inspection.plan", "ProbePlan"),
     "probe_plan": ("inspection.plan", "probe_plan"),
-    "Register": ("inspection.registration", "Register"),
+    "Register": ("inspection.defaults", "Register"),
     "LoadResult": ("load.analysis", "LoadResult"),
     "load_analysis": ("load.analysis", "load_analysis"),
     "StiffnessResult": ("load.stiffness", "StiffnessResult"),
@@ -136,7 +136,7 @@ def _modules() -> dict[str, Any]:
     """The modules of the numpy layers' public names, by their names in :data:`_NUMPY_NAMES`."""
     from .contact import errors, tca
     from .geometry import design, envelope, params, rules, summary
-    from .inspection import inspect, measured, plan, registration
+    from .inspection import defaults, inspect, measured, plan
     from .load import analysis, stiffness
     from .machining import options, toolpath
 
@@ -151,7 +151,7 @@ def _modules() -> dict[str, Any]:
         "inspection.inspect": inspect,
         "inspection.measured": measured,
         "inspection.plan": plan,
-        "inspection.registration": registration,
+        "inspection.defaults": defaults,
         "load.analysis": analysis,
         "load.stiffness": stiffness,
         "machining.options": options,

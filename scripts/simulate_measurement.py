@@ -21,8 +21,9 @@ import argparse
 from rollerworm.export.csv_file import write_csv
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
+from rollerworm.inspection.defaults import DEFAULT_POINTS
 from rollerworm.inspection.measured import MEASURED_COLUMNS, PLAN_COLUMNS
-from rollerworm.inspection.plan import DEFAULT_POINTS, probe_plan
+from rollerworm.inspection.plan import probe_plan
 from rollerworm.inspection.simulate import WormErrors, simulated_measurement
 from rollerworm.pipelines.inspection import plan_rows
 

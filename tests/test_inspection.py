@@ -16,11 +16,12 @@ from rollerworm.cli import main
 from rollerworm.contact.rollers import Rollers
 from rollerworm.contact.tca import tca
 from rollerworm.geometry.flank_maps import FlankMap, WormDeviation, term_count
+from rollerworm.inspection.defaults import Register
 from rollerworm.inspection.flanks import nominal_flanks
 from rollerworm.inspection.inspect import Status, inspect, measured_points
 from rollerworm.inspection.measured import MEASURED_COLUMNS
 from rollerworm.inspection.plan import probe_plan
-from rollerworm.inspection.registration import Register, RigidMotion, rotation
+from rollerworm.inspection.registration import RigidMotion, rotation
 from rollerworm.inspection.simulate import WormErrors, simulated_measurement
 
 STEPS = 60
