@@ -249,3 +249,18 @@ def test_nominal_flanks_cover_every_start_and_section():
     radii = {f.key: f.envelope.R for f in nominal_flanks(d)}
     assert radii[(0, "B", 0)] == pytest.approx(d.R + relief)
     assert radii[(0, "A", 0)] == pytest.approx(d.R)
+
+
+@pytest.mark.proof
+def test_a_split_worm_measured_thin_needs_the_undersize_rollers_shift():
+    """Both sections 3 um thin on every flank: the measured worm's zero-backlash shift is the
+    design's with rollers 3 um undersize (the same geometry)."""
+    d = rollerworm.resolve(rollerworm.load_params(SAMPLES / "split.toml"))
+    thin = FlankMap((0, 1), (0, 1), 0, (-0.003,))
+    dev = WormDeviation({(s, f, 0): thin for s in (0, 1) for f in "AB"}, 1)
+    measured = tca(d, steps=24, worm_deviation=dev)
+    undersize = tca(d, {"roller_radius": -0.003}, steps=24)
+    assert measured.zero_backlash_shift_mm == pytest.approx(
+        undersize.zero_backlash_shift_mm, abs=1e-7
+    )
+    assert measured.zero_backlash_shift_mm > 0.005  # section B moves in to take 3 um out
