@@ -82,6 +82,11 @@ class AssemblyErrors:
         return str(_FIELDS[name].metadata["unit"])
 
     @classmethod
+    def doc(cls, name: str) -> str:
+        """One line on what error ``name`` moves."""
+        return str(_FIELDS[name].metadata["doc"])
+
+    @classmethod
     def limit(cls, name: str) -> float:
         """Largest allowed ``|value|`` of error ``name``, in its unit."""
         return float(_FIELDS[name].metadata["limit"])

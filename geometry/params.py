@@ -188,14 +188,15 @@ class DriveParams:
 
 
 _FIELDS = {f.name: f for f in dataclasses.fields(DriveParams)}
-_REQUIRED = ("centre_distance", "roller_count", "roller_radius")
+REQUIRED_KEYS = ("centre_distance", "roller_count", "roller_radius")
+"""The keys a design must set (no design rule derives them)."""
 
 
 def _check_value(name: str, value: Any) -> Any:
     meta = _FIELDS[name].metadata
     kind = meta["kind"]
     if value is None:
-        if _FIELDS[name].default is None and name not in _REQUIRED:
+        if _FIELDS[name].default is None and name not in REQUIRED_KEYS:
             return None
         raise DesignError(f"{name} must be set", name)
     if kind is str:
@@ -257,7 +258,7 @@ def params_from_mapping(
         raise DesignError(
             f"unknown parameter {unknown[0]!r}; known: {', '.join(_FIELDS)}", unknown[0]
         )
-    for name in _REQUIRED:
+    for name in REQUIRED_KEYS:
         if values.get(name) is None:
             raise DesignError(f"{name} must be set ({_FIELDS[name].metadata['doc']})", name)
     checked = {
