@@ -39,6 +39,7 @@ from ..geometry.errors import ArgumentError, DesignError
 from ..geometry.flank_maps import DEFAULT_DEGREE, FlankKey, FlankMap, WormDeviation, term_count
 from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
+from ..geometry.units import finite_or_none
 from .defaults import DEFAULT_FAR_MM, DEFAULT_MARGIN_MM, INSPECT_RANGES, Register
 from .edges import FlankSamples, sample_flank
 from .equivalent import StartErrors, shape_columns, start_errors
@@ -524,10 +525,10 @@ def summary(result: InspectionResult, sections: int) -> dict[str, Any]:
                 "start": f.key[2],
                 "points": f.points,
                 "outliers": f.outliers,
-                "mean_um": f.mean_um,
-                "peak_to_peak_um": f.peak_to_peak_um,
-                "map_rms_um": f.map_rms_um,
-                "map_peak_to_peak_um": f.map_peak_to_peak_um,
+                "mean_um": finite_or_none(f.mean_um),
+                "peak_to_peak_um": finite_or_none(f.peak_to_peak_um),
+                "map_rms_um": finite_or_none(f.map_rms_um),
+                "map_peak_to_peak_um": finite_or_none(f.map_peak_to_peak_um),
                 "map": None
                 if f.map is None
                 else {

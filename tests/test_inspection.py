@@ -5,6 +5,7 @@ is the envelope of the offset roller), one flank's offset, a start's lead error,
 from __future__ import annotations
 
 import csv
+import json
 import math
 
 import numpy as np
@@ -264,3 +265,24 @@ def test_a_split_worm_measured_thin_needs_the_undersize_rollers_shift():
         undersize.zero_backlash_shift_mm, abs=1e-7
     )
     assert measured.zero_backlash_shift_mm > 0.005  # section B moves in to take 3 um out
+
+
+def test_a_flank_left_unmeasured_is_taken_as_designed_and_the_json_stays_strict(
+    tmp_path, design, plan
+):
+    assert main(["probe-plan", str(SAMPLE), "--out", str(tmp_path / "p"), "--quiet"]) == 0
+    m = simulated_measurement(design, plan, WormErrors(cutter_delta=0.003))
+    flank_b = {k for k in range(len(plan)) if plan.key[k][1] == "B"}
+    _write_measured(tmp_path / "m.csv", tmp_path / "p" / "probe_plan.csv", m.points, flank_b)
+    out = tmp_path / "i"
+    assert main(["inspect", str(SAMPLE), "--measured", str(tmp_path / "m.csv"), "--out",
+                 str(out), "--steps", "6", "--register", "none", "--quiet"]) == 0  # fmt: skip
+
+    def no_nan(token):
+        raise AssertionError(f"{token} in inspect.json")
+
+    doc = json.loads((out / "inspect.json").read_text(), parse_constant=no_nan)
+    by_side = {f["side"]: f for f in doc["flanks"]}
+    assert by_side["B"]["map"] is None and by_side["B"]["mean_um"] is None
+    assert by_side["A"]["mean_um"] == pytest.approx(-3.0, abs=1e-3)  # 10 nm digits
+    assert len(doc["not_measured_ids"]) == len(flank_b)
