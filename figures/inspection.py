@@ -32,8 +32,8 @@ def plot_probe_plan(design: Design, plan: ProbePlan):
     flanks = nominal_flanks(design)
     sections = len(design.sections())
     rows, cols = _grid(len(flanks))
-    fig = new_figure(5.0 * cols + 6.0, 3.2 * rows + 0.6)
-    outer = fig.add_gridspec(1, 2, width_ratios=[5.0 * cols, 6.0])
+    fig = new_figure(5.0 * cols + 8.0, 3.2 * rows + 0.6)
+    outer = fig.add_gridspec(1, 2, width_ratios=[5.0 * cols, 8.0])
     left = outer[0].subgridspec(rows, cols)
     ax3 = fig.add_subplot(outer[1], projection="3d")
     for k, flank in enumerate(flanks):
@@ -50,10 +50,12 @@ def plot_probe_plan(design: Design, plan: ProbePlan):
         ax.set_ylabel("u (mm)", fontsize=8)
         ax.tick_params(labelsize=7)
         pts = smp.points[smp.exists][::7]
-        ax3.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=0.2, color="0.75", alpha=0.4)
-    ax3.scatter(plan.points[:, 0], plan.points[:, 1], plan.points[:, 2], s=4, color="C3")
-    ax3.set(xlabel="x (mm)", ylabel="y (mm)", zlabel="z (mm)")
-    ax3.set_box_aspect((1, 1, design.worm_length / (2 * design.tip_radius)))
+        # the worm lying along the picture's width: its axis z drawn horizontally
+        ax3.scatter(pts[:, 2], pts[:, 0], pts[:, 1], s=0.2, color="0.75", alpha=0.4)
+    ax3.scatter(plan.points[:, 2], plan.points[:, 0], plan.points[:, 1], s=4, color="C3")
+    ax3.set(xlabel="z (mm, worm axis)", ylabel="x (mm)", zlabel="y (mm)")
+    ax3.set_box_aspect((design.worm_length / (2 * design.tip_radius), 1, 1))
+    ax3.view_init(elev=20, azim=-60)
     ax3.set_title(
         f"{len(plan)} points, {plan.margin_mm:g} mm from every edge, "
         f"probe radius {plan.probe_radius_mm:g} mm",
