@@ -29,6 +29,7 @@ from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.errors import ArgumentError
 from ..geometry.flank_maps import WormDeviation
+from ..geometry.html_table import html_table
 from ..geometry.limits import END_MARGIN
 from ..geometry.numbers import Range, number_problem
 from ..geometry.params import DriveParams
@@ -133,6 +134,21 @@ class TcaResult:
     def edge_contact(self) -> bool:
         """Some contact of either flank sits on a boundary of the working zone."""
         return bool(any(np.any(v) for v in self.edge.values()))
+
+    def _repr_html_(self) -> str:
+        """Backlash, transmission error and the verdict as a table, for Jupyter."""
+        te = self.te_peak_to_peak_arcsec
+        rows: list[tuple[str, object]] = [
+            ("backlash (arcsec)",
+             f"{self.backlash_min_arcsec:.4g} .. {self.backlash_max_arcsec:.4g}"),
+            ("TE peak-to-peak A / B (arcsec)", f"{te['A']:.4g} / {te['B']:.4g}"),
+            ("verdict", "jams (overlap)" if self.jammed else "free"),
+            ("edge contact", "yes" if self.edge_contact else "no"),
+            ("steps", len(self.phi1)),
+        ]  # fmt: skip
+        if self.zero_backlash_shift_mm is not None:
+            rows.append(("split: zero-backlash shift (mm)", self.zero_backlash_shift_mm))
+        return html_table("rollerworm tca", rows)
 
     def summary(self) -> dict[str, Any]:
         """The JSON summary ``rollerworm tca`` prints (``null`` where a flank has no contact)."""

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from .catalogue import NO_ROLLER
 from .choices import Flank, Layout
 from .envelope import Envelope
+from .html_table import html_table
 from .params import DriveParams, format_value
 
 
@@ -111,6 +112,22 @@ class Design:
         """
         given = self.params.worm_bearing_span
         return self.worm_length + 2 * self.root_radius if given is None else given
+
+    def _repr_html_(self) -> str:
+        """The resolved design as a table, for Jupyter."""
+        rows: list[tuple[str, object]] = [
+            ("centre distance a (mm)", self.a),
+            ("worm starts Z1 / rollers Z2", f"{self.z1} / {self.z2} (ratio {self.z2 / self.z1:g})"),
+            ("roller radius R (mm)", self.R),
+            ("hand, layout", f"{'right' if self.hand > 0 else 'left'}, {self.layout.value}"),
+            ("worm reference / tip / root radius (mm)",
+             f"{self.reference_radius:.6g} / {self.tip_radius:.6g} / {self.root_radius:.6g}"),
+            ("roller working length u (mm)", f"{self.u_min:.6g} .. {self.u_max:.6g}"),
+            ("worm length (mm)", self.worm_length),
+            ("print clearance (mm)", self.params.print_clearance),
+        ]  # fmt: skip
+        rows += [("warning", w) for w in self.warnings]
+        return html_table("rollerworm design", rows)
 
     def with_length(self, worm_length: float) -> Design:
         """Copy with another worm length (used by the length rule)."""

@@ -37,6 +37,7 @@ from ..geometry.arrays import FloatArray
 from ..geometry.design import Design
 from ..geometry.errors import ArgumentError, DesignError
 from ..geometry.flank_maps import DEFAULT_DEGREE, FlankKey, FlankMap, WormDeviation, term_count
+from ..geometry.html_table import html_table
 from ..geometry.params import DriveParams
 from ..geometry.rules import as_design
 from ..geometry.units import finite_or_none
@@ -155,6 +156,29 @@ class InspectionResult:
         if limit is not None and self.predicted.backlash_max_arcsec > limit:
             return "play"
         return "pass"
+
+    def _repr_html_(self) -> str:
+        """Each flank's deviation, the equivalent errors, the predicted drive and the verdict
+        as a table, for Jupyter."""
+        rows: list[tuple[str, object]] = [
+            (key_text(f.key, 2), f"mean {f.mean_um:+.3f} um, p-p {f.peak_to_peak_um:.3f} um")
+            for f in self.flanks
+            if f.points
+        ]
+        rows += [
+            (f"start {s.start} (section {s.section})",
+             f"cutter radius error {s.cutter_radius_error_um:+.3f} um, lead "
+             f"{s.lead_error_um_per_turn:+.3f} um/turn")
+            for s in self.starts
+        ]  # fmt: skip
+        p = self.predicted
+        rows += [
+            ("predicted backlash (arcsec)", f"{p.backlash_min_arcsec:.4g} .. "
+             f"{p.backlash_max_arcsec:.4g}"),
+            ("outlier rows", ", ".join(map(str, self.outliers)) or "none"),
+            ("verdict", self.verdict),
+        ]  # fmt: skip
+        return html_table("rollerworm inspect", rows)
 
     @property
     def outliers(self) -> list[int]:

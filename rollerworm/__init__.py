@@ -36,6 +36,7 @@ from .geometry.errors import ArgumentError, DesignError, InternalError, Rollerwo
 
 if TYPE_CHECKING:  # the names below load on first use (__getattr__)
     from .cad.model import DriveModel, build
+    from .cad.viewer import show
     from .checker.cycle import CheckResult, check
     from .contact.errors import AssemblyErrors
     from .contact.tca import TcaResult, tca
@@ -92,6 +93,7 @@ _LAZY = {
     "check": ("checker.cycle", "check"),
     "CheckResult": ("checker.cycle", "CheckResult"),
     "explore": ("pipelines.explore", "explore"),
+    "show": ("cad.viewer", "show"),
 }
 """Public names of the CAD, check and exploration layers, imported on first access (after
 checking the installed OCP)."""
@@ -129,6 +131,7 @@ __all__ = [
     "check",
     "CheckResult",
     "explore",
+    "show",
 ]
 
 
@@ -176,6 +179,10 @@ def _cad_module(module: str) -> Any:
         from .checker import cycle
 
         return cycle
+    if module == "cad.viewer":
+        from .cad import viewer
+
+        return viewer
     from .pipelines import explore
 
     return explore

@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -286,3 +287,31 @@ def test_a_flank_left_unmeasured_is_taken_as_designed_and_the_json_stays_strict(
     assert by_side["B"]["map"] is None and by_side["B"]["mean_um"] is None
     assert by_side["A"]["mean_um"] == pytest.approx(-3.0, abs=1e-3)  # 10 nm digits
     assert len(doc["not_measured_ids"]) == len(flank_b)
+
+
+def test_designs_and_results_show_themselves_in_a_notebook(design, plan):
+    """``_repr_html_``: a table with the figures and the verdict, every text escaped."""
+    shown = design._repr_html_()
+    assert shown.startswith("<table><caption>rollerworm design</caption>")
+    assert "<td>75</td>" in shown and "1 / 20 (ratio 20)" in shown
+    t = tca(design, {"roller_radius": -0.005}, steps=6)._repr_html_()
+    assert "27.5" in t and "free" in t
+    jam = tca(design, {"centre_distance": 0.02}, steps=6)._repr_html_()
+    assert "jams (overlap)" in jam
+    m = simulated_measurement(design, plan, WormErrors(cutter_delta=0.005))
+    r = inspect(design, m, steps=6)._repr_html_()
+    assert "cutter radius error +5.000 um" in r and "<td>pass</td>" in r
+
+
+def test_show_says_how_to_install_the_viewer_and_sends_a_shape_to_it(monkeypatch):
+    import types
+
+    monkeypatch.setitem(sys.modules, "ocp_vscode", None)  # not installed
+    with pytest.raises(rollerworm.DesignError, match="pip install ocp_vscode"):
+        rollerworm.show(object())
+    sent = []
+    fake = types.ModuleType("ocp_vscode")
+    fake.show = lambda obj: sent.append(obj) or "shown"
+    monkeypatch.setitem(sys.modules, "ocp_vscode", fake)
+    shape = object()
+    assert rollerworm.show(shape) == "shown" and sent == [shape]

@@ -48,7 +48,8 @@ THIRD_PARTY = {
     # scipy's k-d tree finds the nearest flank samples; trimesh reads a scanned PLY/STL
     "inspection": {"numpy", "scipy", "trimesh"},
     # contourpy's filled contours find the part of a groove face inside the blank (cad/trim.py)
-    "cad": {"numpy", "contourpy", "OCP", "cadquery", "build123d"},
+    # ocp_vscode: rollerworm.show's viewer, optional (cad/viewer.py says how to install it)
+    "cad": {"numpy", "contourpy", "OCP", "cadquery", "build123d", "ocp_vscode"},
     "checker": {"numpy", "OCP", "cadquery", "manifold3d", "trimesh", "tqdm"},
     "export": {"numpy", "PIL"},
     "exploration": {"numpy", "optuna", "dask", "distributed", "tqdm"},
@@ -73,6 +74,7 @@ KNOWN_THIRD_PARTY = {
     "optuna",
     "dask",
     "distributed",
+    "ocp_vscode",
 }
 
 
