@@ -16,7 +16,7 @@ import json
 
 from ..geometry.flank_maps import DEFAULT_DEGREE
 from ..inspection.defaults import DEFAULT_FAR_MM, DEFAULT_MARGIN_MM, Register
-from .options import assembly_errors, check_out_dir, error_option, hold_out
+from .options import assembly_errors, check_out_dir, error_option, hold_out, whole_number
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -90,21 +90,14 @@ def run(args: argparse.Namespace, params) -> int:
 
     from ..checker.defaults import CHECK_RANGES
     from ..contact.tca import check_split_shift, check_steps
-    from ..geometry.errors import ArgumentError
     from ..inspection.defaults import INSPECT_RANGES
     from ..pipelines.inspection import inspect_document, run_inspect
 
-    def whole(text, name):
-        try:
-            return int(str(text))
-        except ValueError:
-            raise ArgumentError(name, text, "is not a whole number") from None
-
     probe = INSPECT_RANGES["probe_radius"].check(args.probe_radius, "probe_radius")
-    degree = INSPECT_RANGES["degree"].check(whole(args.map_degree, "degree"), "degree")
+    degree = INSPECT_RANGES["degree"].check(whole_number(args.map_degree, "degree"), "degree")
     margin = INSPECT_RANGES["margin"].check(args.margin, "margin")
     far = INSPECT_RANGES["far_mm"].check(args.far, "far_mm")
-    steps = check_steps(whole(args.steps, "steps"))
+    steps = check_steps(whole_number(args.steps, "steps"))
     shift = check_split_shift(args.split_shift, params.layout)
     limit = None
     if args.max_backlash_arcsec is not None:

@@ -59,6 +59,23 @@ def number_option(
     return checked_number(value, option, lo, hi, lo_open=lo_open, unit=unit)
 
 
+def whole_number(value: Any, argument: str) -> int:
+    """``value`` (an option's text) as an int.
+
+    Raises:
+        ArgumentError: Naming ``argument`` (shown as its flag) when it is not a whole number.
+    """
+    from ..geometry.errors import ArgumentError
+
+    try:
+        number = float(str(value))
+    except ValueError:
+        raise ArgumentError(argument, value, "is not a whole number") from None
+    if not number.is_integer():
+        raise ArgumentError(argument, value, "is not a whole number")
+    return int(number)
+
+
 def phi1_deg(value: Any) -> float:
     """Check a worm angle ``--phi1`` in degrees: finite and within one turn either way.
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 
 from ..inspection.defaults import DEFAULT_MARGIN_MM, DEFAULT_POINTS, DEFAULT_PROBE_RADIUS_MM
-from .options import check_out_dir, hold_out
+from .options import check_out_dir, hold_out, whole_number
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -42,16 +42,12 @@ def run(args: argparse.Namespace, params) -> int:
     from ..inspection.defaults import PLAN_RANGES
     from ..pipelines.inspection import run_probe_plan
 
-    points = PLAN_RANGES["points"].check(args.points, "points")
-    if points != int(points):
-        from ..geometry.errors import ArgumentError
-
-        raise ArgumentError("points", args.points, "is not a whole number")
+    points = int(PLAN_RANGES["points"].check(whole_number(args.points, "points"), "points"))
     margin = PLAN_RANGES["margin"].check(args.margin, "margin")
     probe = PLAN_RANGES["probe_radius"].check(args.probe_radius, "probe_radius")
     out = check_out_dir(args.out)
     with hold_out(out, "probe-plan"):
-        done = run_probe_plan(params, out, int(points), margin, probe)
+        done = run_probe_plan(params, out, points, margin, probe)
     if not args.quiet:
         plan = done.plan
         print(

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -40,10 +41,13 @@ class FlankSamples:
     exists: BoolArray
     edges: FloatArray
 
+    @cached_property
+    def _edge_tree(self) -> cKDTree:
+        return cKDTree(self.edges)
+
     def edge_distance(self, points: FloatArray) -> FloatArray:
         """Distance (mm) from each of ``points`` (..., 3) to the nearest edge point."""
-        tree = cKDTree(self.edges)
-        d, _ = tree.query(np.reshape(points, (-1, 3)))
+        d, _ = self._edge_tree.query(np.reshape(points, (-1, 3)))
         return np.reshape(d, np.shape(points)[:-1])
 
 

@@ -186,20 +186,21 @@ class InspectionResult:
         return [int(r) for r in self.rows[self.status == Status.OUTLIER]]
 
 
-def _check_plan_rows(measured: Measured, by_key: dict[FlankKey, NominalFlank], sections: int):
+def _check_plan_rows(measured: Measured, flanks: list[NominalFlank], sections: int):
     assert measured.keys is not None and measured.u is not None and measured.q is not None
     assert measured.nominal is not None
+    index_of = {f.key: k for k, f in enumerate(flanks)}
     for k, key in enumerate(measured.keys):
-        if key not in by_key:
+        if key not in index_of:
             raise DesignError(
                 f"measured file {measured.source!r} row {measured.rows[k]}: "
                 f"{key_text(key, 2)} is not a flank of this worm ({sections} section(s), "
-                f"starts 0..{max(s for _, _, s in by_key)})",
+                f"starts 0..{max(s for _, _, s in index_of)})",
                 "measured",
             )
-    keys = np.array([f"{s}{f}{t}" for s, f, t in measured.keys])
-    for key, flank in by_key.items():
-        mine = keys == f"{key[0]}{key[1]}{key[2]}"
+    key_index = np.array([index_of[key] for key in measured.keys])
+    for i, flank in enumerate(flanks):
+        key, mine = flank.key, key_index == i
         if not mine.any():
             continue
         off = np.linalg.norm(
@@ -216,29 +217,33 @@ def _check_plan_rows(measured: Measured, by_key: dict[FlankKey, NominalFlank], s
             )
 
 
+class _NearestSample:
+    """The flank samples of every flank of every start and section in one k-d tree."""
+
+    def __init__(self, samples: list[FlankSamples]):
+        self.owner = np.concatenate(
+            [np.full(int(s.exists.sum()), k) for k, s in enumerate(samples)]
+        )
+        self.u = np.concatenate([s.u[s.exists] for s in samples])
+        self.q = np.concatenate([s.q[s.exists] for s in samples])
+        self.tree = cKDTree(np.concatenate([s.points[s.exists] for s in samples]))
+
+    def query(self, points: FloatArray) -> tuple[FloatArray, NDArray[np.intp]]:
+        """``(distance, sample)`` of each point's nearest sample."""
+        distance, near = self.tree.query(points)
+        return distance, near
+
+
 def _assign(
-    measured: Measured,
-    flanks: list[NominalFlank],
-    samples: list[FlankSamples],
-    moved: FloatArray | None = None,
-) -> tuple[list[FlankKey], FloatArray, FloatArray]:
-    """Each point's flank and Newton start: the plan's, or the nearest flank sample's to the
-    point (``moved``: the points where they are placed so far)."""
-    if measured.labelled:
-        assert measured.keys is not None and measured.u is not None and measured.q is not None
-        return list(measured.keys), measured.u.copy(), measured.q.copy()
-    owner = np.concatenate([np.full(int(s.exists.sum()), k) for k, s in enumerate(samples)])
-    u_all = np.concatenate([s.u[s.exists] for s in samples])
-    q_all = np.concatenate([s.q[s.exists] for s in samples])
-    tree = cKDTree(np.concatenate([s.points[s.exists] for s in samples]))
-    _, near = tree.query(measured.points if moved is None else moved)
-    return [flanks[owner[i]].key for i in near], u_all[near], q_all[near]
-
-
-def _median_gap(samples: list[FlankSamples], points: FloatArray) -> float:
-    """Median distance (mm) of ``points`` from the nearest flank sample."""
-    tree = cKDTree(np.concatenate([s.points[s.exists] for s in samples]))
-    return float(np.median(tree.query(points)[0]))
+    measured: Measured, nearest: _NearestSample | None, moved: FloatArray
+) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
+    """Each point's flank index and Newton start: the plan's, or the nearest flank sample's to
+    the point where it is placed so far (``moved``)."""
+    if nearest is None:
+        assert measured.u is not None and measured.q is not None
+        return np.zeros(0, np.intp), measured.u.copy(), measured.q.copy()
+    _, near = nearest.query(moved)
+    return nearest.owner[near], nearest.u[near], nearest.q[near]
 
 
 def fit_maps(
@@ -307,7 +312,6 @@ def _register(
     thread: NDArray[np.intp],
 ) -> RigidMotion:
     """Gauss-Newton on the rigid motion over the points in ``use`` (feet of all updated)."""
-    ft.update(motion.apply(measured))
     for _ in range(_GN_ITERATIONS):
         moved = motion.apply(measured)
         ft.update(moved)
@@ -376,24 +380,34 @@ def inspect(
     far_mm = INSPECT_RANGES["far_mm"].check(far_mm, "far_mm")
     errors = errors_from_mapping(errors)
     flanks = nominal_flanks(design)
-    by_key = {f.key: f for f in flanks}
     sections = len(design.sections())
+    pts = measured.points
+    motion = RigidMotion.identity()
+    samples: list[FlankSamples] = []
+    nearest = None
     if measured.labelled:
-        _check_plan_rows(measured, by_key, sections)
-        samples: list[FlankSamples] = []
+        _check_plan_rows(measured, flanks, sections)
+        index_of = {f.key: k for k, f in enumerate(flanks)}
+        assert measured.keys is not None
+        key_index = np.array([index_of[k] for k in measured.keys], dtype=np.intp)
+        _, u0, q0 = _assign(measured, None, pts)
     else:
         samples = [sample_flank(f) for f in flanks]
-    keys, u0, q0 = _assign(measured, flanks, samples)
-    index_of = {f.key: k for k, f in enumerate(flanks)}
-    key_index = np.array([index_of[k] for k in keys], dtype=np.intp)
+        nearest = _NearestSample(samples)
+        gap, _ = nearest.query(pts)
+        if mode == Register.FULL and float(np.median(gap)) > far_mm:
+            # a whole scan anywhere along and across the axis (a print on its plate): its
+            # bounding box's centre goes to the worm's (the tip cylinder and the end faces
+            # bound both)
+            motion = RigidMotion(np.eye(3), -0.5 * (pts.min(axis=0) + pts.max(axis=0)))
+        key_index, u0, q0 = _assign(measured, nearest, motion.apply(pts))
+    keys = [flanks[k].key for k in key_index]
     thread = np.array([section * design.z1 + start for section, _, start in keys], dtype=np.intp)
-    pts = measured.points
     ft = _Feet(flanks, key_index, u0, q0, probe_radius)
-    motion = RigidMotion.identity()
     on_flank = np.ones(len(pts), bool)
     use = on_flank.copy()
     maps: dict[FlankKey, FlankMap] = {}
-    residual = np.zeros(len(pts))
+    map_mm = np.zeros(len(pts))
     sigma = NOISE_FLOOR_MM
 
     def classify() -> NDArray[np.bool_]:
@@ -412,24 +426,16 @@ def inspect(
             )
         return on
 
-    if not measured.labelled and mode == Register.FULL and _median_gap(samples, pts) > far_mm:
-        # a whole scan anywhere along and across the axis (a print on its plate): its bounding
-        # box's centre goes to the worm's (the tip cylinder and the end faces bound both)
-        centre = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
-        motion = RigidMotion(np.eye(3), -centre)
-        keys, u0, q0 = _assign(measured, flanks, samples, motion.apply(pts))
-        key_index = np.array([index_of[k] for k in keys], dtype=np.intp)
-        thread = np.array([sec * design.z1 + st for sec, _, st in keys], dtype=np.intp)
-        ft = _Feet(flanks, key_index, u0, q0, probe_radius)
-    ft.update(motion.apply(pts))
     if not measured.labelled:
+        ft.update(motion.apply(pts))
         on_flank = use = classify()
     for _ in range(MAX_ROUNDS):
         motion = _register(pts, ft, use, mode, motion, thread)
         if not measured.labelled:
             on_flank = classify()
         maps = fit_maps(key_index, flanks, ft.u, ft.q, ft.d, use & on_flank, degree)
-        residual = ft.d - _map_values(key_index, flanks, maps, ft.u, ft.q)
+        map_mm = _map_values(key_index, flanks, maps, ft.u, ft.q)
+        residual = ft.d - map_mm
         base = residual[use & on_flank]
         med = float(np.median(base))
         sigma = max(1.4826 * float(np.median(np.abs(base - med))), NOISE_FLOOR_MM)
@@ -460,7 +466,6 @@ def inspect(
     status = np.where(use, Status.OK, np.where(on_flank, Status.OUTLIER, Status.OFF_FLANK)).astype(
         str
     )
-    map_mm = _map_values(key_index, flanks, maps, ft.u, ft.q)
     reports = []
     for k, flank in enumerate(flanks):
         mine = use & (key_index == k)
@@ -545,7 +550,7 @@ def summary(result: InspectionResult, sections: int) -> dict[str, Any]:
             {
                 "flank": key_text(f.key, sections),
                 "section": f.key[0],
-                "side": str(f.key[1].value) if hasattr(f.key[1], "value") else f.key[1],
+                "side": str(f.key[1]),
                 "start": f.key[2],
                 "points": f.points,
                 "outliers": f.outliers,

@@ -54,9 +54,8 @@ def plan_rows(plan: ProbePlan, sections: int) -> Iterator[list[Any]]:
     """Rows of ``probe_plan.csv`` in the order of :data:`PLAN_COLUMNS`."""
     for k, pid in enumerate(plan.ids):
         key = plan.key[k]
-        yield [pid, _section_text(key, sections), key[1].value if hasattr(key[1], "value")
-               else key[1], key[2], plan.u[k], plan.q[k], *plan.points[k], *plan.directions[k],
-               plan.edge_mm[k]]  # fmt: skip
+        yield [pid, _section_text(key, sections), str(key[1]), key[2], plan.u[k], plan.q[k],
+               *plan.points[k], *plan.directions[k], plan.edge_mm[k]]  # fmt: skip
 
 
 def plan_note(design: Design, plan: ProbePlan) -> str:
@@ -163,7 +162,7 @@ def deviation_rows(result: InspectionResult, sections: int) -> Iterator[list[Any
         dev, mp = 1000 * result.deviation_mm[k], 1000 * result.map_mm[k]
         yield [int(result.rows[k]), result.ids[k] if result.ids else None,
                key_text(key, sections), _section_text(key, sections),
-               key[1].value if hasattr(key[1], "value") else key[1], key[2],
+               str(key[1]), key[2],
                result.u[k], result.q[k], *result.registered[k], dev, mp, dev - mp,
                str(result.status[k])]  # fmt: skip
 
