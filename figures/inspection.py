@@ -32,7 +32,7 @@ def plot_probe_plan(design: Design, plan: ProbePlan):
     flanks = nominal_flanks(design)
     sections = len(design.sections())
     rows, cols = _grid(len(flanks))
-    fig = new_figure(5.0 * cols + 8.0, 3.2 * rows + 0.6)
+    fig = new_figure(5.0 * cols + 8.0, max(3.2 * rows, 4.6) + 0.6)
     outer = fig.add_gridspec(1, 2, width_ratios=[5.0 * cols, 8.0])
     left = outer[0].subgridspec(rows, cols)
     ax3 = fig.add_subplot(outer[1], projection="3d")
@@ -49,10 +49,15 @@ def plot_probe_plan(design: Design, plan: ProbePlan):
         ax.set_xlabel("generating worm angle q (deg)", fontsize=8)
         ax.set_ylabel("u (mm)", fontsize=8)
         ax.tick_params(labelsize=7)
-        pts = smp.points[smp.exists][::7]
-        # the worm lying along the picture's width: its axis z drawn horizontally
-        ax3.scatter(pts[:, 2], pts[:, 0], pts[:, 1], s=0.2, color="0.75", alpha=0.4)
-    ax3.scatter(plan.points[:, 2], plan.points[:, 0], plan.points[:, 1], s=4, color="C3")
+        pts, edge = smp.points[smp.exists][::4], smp.edges
+        # the worm lying along the picture's width, its axis z drawn horizontally: each flank
+        # a faint cloud, its edges (tip, groove bottom, ends) dark
+        ax3.scatter(pts[:, 2], pts[:, 0], pts[:, 1], s=1.5, color="0.6", alpha=0.25, lw=0,
+                    depthshade=False)  # fmt: skip
+        ax3.scatter(edge[:, 2], edge[:, 0], edge[:, 1], s=0.4, color="0.2", lw=0,
+                    depthshade=False)  # fmt: skip
+    ax3.scatter(plan.points[:, 2], plan.points[:, 0], plan.points[:, 1], s=9, color="C3",
+                depthshade=False)  # fmt: skip
     ax3.set(xlabel="z (mm, worm axis)", ylabel="x (mm)", zlabel="y (mm)")
     ax3.set_box_aspect((design.worm_length / (2 * design.tip_radius), 1, 1))
     ax3.view_init(elev=20, azim=-60)
@@ -75,21 +80,25 @@ def plot_deviation_maps(result: InspectionResult, design: Design):
     fig = new_figure(5.2 * cols, 3.6 * rows + 0.5)
     used = result.status == Status.OK
     dev_um = 1000 * result.deviation_mm
-    span = np.abs(dev_um[used]).max() if used.any() else 1.0
-    levels = np.linspace(-span, span, 21)
+    # the scale spans the measured deviations (a worm 5 um thin all over would be one colour on
+    # a scale centred on zero, its +-0.5 um pattern invisible)
+    lo, hi = np.percentile(dev_um[used], [0.5, 99.5]) if used.any() else (-1.0, 1.0)
+    if hi - lo < 1e-3:
+        lo, hi = lo - 0.5, hi + 0.5
+    levels = np.linspace(lo, hi, 21)
     image = None
     for k, rep in enumerate(reports):
         assert rep.map is not None
         ax = fig.add_subplot(rows, cols, k + 1)
         uu, qq = np.meshgrid(np.linspace(*rep.map.u_range, 40), np.linspace(*rep.map.q_range, 80))
         image = ax.contourf(
-            np.degrees(qq), uu, 1000 * rep.map.value(uu, qq), levels=levels, cmap="RdBu_r",
+            np.degrees(qq), uu, 1000 * rep.map.value(uu, qq), levels=levels, cmap="viridis",
             extend="both",
         )  # fmt: skip
         mine = np.array([key == rep.key for key in result.key])
         ok, bad = mine & used, mine & (result.status == Status.OUTLIER)
-        ax.scatter(np.degrees(result.q[ok]), result.u[ok], c=dev_um[ok], cmap="RdBu_r",
-                   vmin=-span, vmax=span, s=6, edgecolors="k", linewidths=0.2)  # fmt: skip
+        ax.scatter(np.degrees(result.q[ok]), result.u[ok], c=dev_um[ok], cmap="viridis",
+                   vmin=lo, vmax=hi, s=14, edgecolors="w", linewidths=0.6)  # fmt: skip
         if bad.any():
             ax.scatter(np.degrees(result.q[bad]), result.u[bad], s=30, facecolors="none",
                        edgecolors="k", label="outlier")  # fmt: skip
