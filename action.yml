@@ -9,7 +9,8 @@
 #
 # It installs rollerworm at the action's own ref, checks every design (against the worm STEP
 # beside it, drive.toml + drive.step, or the `worm` input, when given), writes each design's
-# build report and check results into one folder, uploads it as an artifact, and fails the job
+# report (report.html: the 3D view, the design, the check of the worm it builds, the tca under
+# the errors) and check results into one folder, uploads it as an artifact, and fails the job
 # when a check finds interference or more play than allowed.
 name: rollerworm check
 description: Interference and play check of end-face roller enveloping worm drives (rollerworm)
@@ -75,7 +76,9 @@ runs:
           worm="$WORM"
           [ -z "$worm" ] && [ -f "${design%.*}.step" ] && worm="${design%.*}.step"
           [ -n "$worm" ] && args+=(--worm "$worm")
-          rollerworm build "$design" --out "$report/$name" --formats step --quiet || failed=1
+          report_args=()
+          for e in $ERRORS; do report_args+=(--error "$e"); done
+          rollerworm report "$design" --out "$report/$name" "${report_args[@]}" --quiet || failed=1
           if rollerworm check "$design" "${args[@]}" > "$report/$name/check.json" 2> "$report/$name/check.txt"; then
             echo "$design: check passed"
           else

@@ -29,6 +29,7 @@ nav:
       - stiffness: commands/stiffness.md
       - probe-plan: commands/probe-plan.md
       - inspect: commands/inspect.md
+      - report: commands/report.md
   - In your tools: integrations.md
   - The model: model.md
   - Design rules: design-rules.md

@@ -1,5 +1,5 @@
 """Command line: ``rollerworm info|build|check|analyze|sweep|tca|load|machine|explore|tolerance
-|stiffness|probe-plan|inspect``; one module per command.
+|stiffness|probe-plan|inspect|report``; one module per command.
 
 Every command takes a design file, ``--set key=value`` overrides and ``--quiet``. A user
 mistake (bad key, bad value, invalid design, unreadable file) prints one line on stderr and
@@ -25,6 +25,7 @@ from . import (
     load,
     machine,
     probe_plan,
+    report,
     stiffness,
     sweep,
     tca,
@@ -47,10 +48,15 @@ _COMMANDS: dict[str, tuple[ModuleType, str]] = {
     "stiffness": (stiffness, "torque-twist loop: lost motion, backlash, torsional rigidity"),
     "probe-plan": (probe_plan, "points a CMM touches on every worm flank, with the frame"),
     "inspect": (inspect, "measured worm against the design: deviation maps, predicted drive"),
+    "report": (report, "one self-contained report.html: 3D view, design, check, analyses"),
 }
 
 
-NEEDS_CAD = ("build", "check")  # commands that load OCP: the installed OCP is checked first
+NEEDS_CAD = (
+    "build",
+    "check",
+    "report",
+)  # commands that load OCP: the installed OCP is checked first
 DESCRIPTION = (
     "Design, analysis and CAD solids of the end-face roller enveloping worm drive. "
     "Commands: " + ", ".join(_COMMANDS) + "."

@@ -18,13 +18,21 @@ _GLTF_FLOAT, _GLTF_UINT32 = 5126, 5125  # accessor component types (glTF 2.0, se
 _GLTF_VERTICES, _GLTF_INDICES = 34962, 34963  # buffer view targets
 
 
-def write_glb(target: Path, parts: list[MeshPart], root: str) -> None:
-    """Write parts to a binary glTF 2.0 file: under one root node ``root`` (turning z up to
-    glTF's +y), one node and one mesh per part, both named like the part and placed by its
+def write_glb(target: Path, parts: list[MeshPart], root: str) -> bytes:
+    """Write :func:`glb_bytes` of the parts to ``target`` (atomically); returns the bytes."""
+    data = glb_bytes(parts, root)
+    with atomic_path(target) as tmp:
+        tmp.write_bytes(data)
+    return data
+
+
+def glb_bytes(parts: list[MeshPart], root: str) -> bytes:
+    """Parts as a binary glTF 2.0 file: under one root node ``root`` (turning z up to glTF's
+    +y), one node and one mesh per part, both named like the part and placed by its
     ``placement``; one material per part kind, named by the kind (``worm``, ``disk``,
     ``roller``, ``pin``), its base colour the part's ``rgb``.
 
-    Written directly (numpy and json; Khronos, glTF 2.0 specification, 2021, sections 3 and
+    Made directly (numpy and json; Khronos, glTF 2.0 specification, 2021, sections 3 and
     4.4 "GLB file format"): trimesh, which wrote it before, costs ~0.7 s to import.
     """
     chunks: list[bytes] = []
@@ -106,18 +114,15 @@ def write_glb(target: Path, parts: list[MeshPart], root: str) -> None:
     text += b" " * (-len(text) % 4)
     binary = b"".join(chunks)
     header = np.array([0x46546C67, 2, 12 + 8 + len(text) + 8 + len(binary)], dtype="<u4")
-    with atomic_path(target) as tmp:
-        tmp.write_bytes(
-            b"".join(
-                [
-                    header.tobytes(),
-                    np.array([len(text), 0x4E4F534A], dtype="<u4").tobytes(),
-                    text,
-                    np.array([len(binary), 0x004E4942], dtype="<u4").tobytes(),
-                    binary,
-                ]
-            )
-        )
+    return b"".join(
+        [
+            header.tobytes(),
+            np.array([len(text), 0x4E4F534A], dtype="<u4").tobytes(),
+            text,
+            np.array([len(binary), 0x004E4942], dtype="<u4").tobytes(),
+            binary,
+        ]
+    )
 
 
 def _column_major(m: np.ndarray) -> list[float]:

@@ -72,3 +72,13 @@ def hand_sign(hand: str) -> int:
 def hand_of_sign(sign: float) -> Hand:
     """The hand of :attr:`Design.hand <rollerworm.geometry.design.Design.hand>` ``sign``."""
     return Hand.RIGHT if sign > 0 else Hand.LEFT
+
+
+class KeySource(StrEnum):
+    """What set a design key's value (the report's design table)."""
+
+    FILE = "design file"  # given, and not the key's default
+    DEFAULT = "default"  # the key's default value
+    RULE = "rule"  # left unset, derived by a design rule (geometry/rules.py)
+    CATALOGUE = "catalogue roller"  # taken from the catalogue roller named by ``roller``
+    UNSET = "unset"  # left unset, and no rule needs it (an optional feature)

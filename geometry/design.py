@@ -12,10 +12,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from .catalogue import NO_ROLLER
-from .choices import Flank, Layout
+from .choices import Flank, KeySource, Layout
 from .envelope import Envelope
 from .html_table import html_table
-from .params import DriveParams, format_value
+from .params import DriveParams, describe_parameters, format_value
 
 
 @dataclass(frozen=True)
@@ -145,6 +145,7 @@ _RESOLVED: dict[str, Callable[[Design], float]] = {
     "roller_u_max": lambda d: d.u_max,
     "worm_length": lambda d: d.worm_length,
     "split_gap": lambda d: d.split_gap,
+    "wheel_thickness": lambda d: d.wheel_thickness,
     "wheel_bore_diameter": lambda d: d.wheel_bore_diameter,
     "pin_diameter": lambda d: d.pin_diameter,
     "worm_bearing_span": lambda d: d.worm_bearing_span,
@@ -159,3 +160,54 @@ def describe_value(design: Design, name: str) -> str:
     if value is None and name in _RESOLVED:
         return f"{format_value(name, float(_RESOLVED[name](design)))} (rule)"
     return format_value(name, value)
+
+
+@dataclass(frozen=True)
+class KeyValue:
+    """One design key as resolved: what the report's design table shows.
+
+    Attributes:
+        key: The design file's key.
+        value: The resolved value (mm, deg or none, as ``unit``); ``None`` when unset.
+        unit: The key's unit (empty: none).
+        source: What set the value.
+        meaning: The key's one-line meaning, with its rule where a rule derives it.
+    """
+
+    key: str
+    value: float | int | str | None
+    unit: str
+    source: KeySource
+    meaning: str
+
+
+def key_values(design: Design) -> tuple[KeyValue, ...]:
+    """Every key of the design file, in the file's order, with its resolved value and source.
+
+    A key whose value equals its default is reported as ``default`` (a file that repeats the
+    default cannot be told apart from one that leaves it out).
+    """
+    rows = []
+    for row in describe_parameters():
+        name = row["key"]
+        given = getattr(design.params, name)
+        value: float | int | str | None = given if given is None else _plain(given)
+        if name == "roller_radius" and design.params.roller != NO_ROLLER:
+            value, source = design.R, KeySource.CATALOGUE
+        elif given is None and name in _RESOLVED:
+            value, source = float(_RESOLVED[name](design)), KeySource.RULE
+        elif given is None:
+            source = KeySource.UNSET
+        elif row["default"] is not None and given == row["default"]:
+            source = KeySource.DEFAULT
+        else:
+            source = KeySource.FILE
+        rows.append(KeyValue(name, value, row["unit"], source, row["doc"]))
+    return tuple(rows)
+
+
+def _plain(value: object) -> float | int | str:
+    """A key's value as a plain number or text (an enum member as its text)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return str(value)
+    return value

@@ -20,7 +20,7 @@ from ..export.png import write_png
 from ..geometry.design import Design
 from ..geometry.params import DriveParams, key_unit
 from ..geometry.performance import QUANTITIES, UNITS, MeshAnalysis, analyze_mesh, pair_label
-from ..geometry.rules import resolve
+from ..geometry.rules import as_design
 from ..geometry.study import StudyResult, run_study
 from ..geometry.wheel import roller_number
 
@@ -170,9 +170,11 @@ class AnalyzeRun:
     paths: tuple[Path, ...]
 
 
-def run_analyze(params: DriveParams, phi1: float, roller_spin: str, out: str | Path) -> AnalyzeRun:
+def run_analyze(
+    params: DriveParams | Design, phi1: float, roller_spin: str, out: str | Path
+) -> AnalyzeRun:
     """Resolve the design, analyse the mesh at worm angle ``phi1`` (rad), write the files."""
-    design = resolve(params)
+    design = as_design(params)
     analysis = analyze_mesh(design, phi1, roller_spin)
     return AnalyzeRun(design, analysis, tuple(write_analysis(out, design, analysis)))
 

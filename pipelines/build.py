@@ -132,7 +132,7 @@ def write_build(
 
     with one_blas_thread():
         # the design rules and the worm's grooves (numpy) on the other core, while OCP loads
-        job = fork.start(partial(_design_and_grooves, params))
+        job = fork.start(partial(design_and_grooves, params))
         from ..cad.model import build
 
         design, grooves = job.join()
@@ -158,8 +158,9 @@ def write_build(
             summary.discard()  # reaps the child when the build failed before it was needed
 
 
-def _design_and_grooves(params: DriveParams):
-    """The resolved design and its worm sections' sampled grooves (numpy only)."""
+def design_and_grooves(params: DriveParams):
+    """The resolved design and its worm sections' sampled grooves (numpy only: the work a
+    forked child does while this process loads OCP)."""
     design = resolve(params)
     return design, section_grooves(design)
 

@@ -29,7 +29,7 @@ from ..geometry.choices import RollerSpin
 from ..geometry.design import Design
 from ..geometry.params import DriveParams
 from ..geometry.performance import pair_label
-from ..geometry.rules import resolve
+from ..geometry.rules import as_design
 from ..geometry.wheel import roller_number
 from ..load.analysis import DEFAULT_SLICES, DEFAULT_STEPS, LoadResult, load_analysis
 
@@ -174,7 +174,7 @@ class LoadRun:
 
 
 def run_load(
-    params: DriveParams,
+    params: DriveParams | Design,
     torque_nm: float,
     speed_rpm: float,
     out: str | Path,
@@ -187,7 +187,7 @@ def run_load(
     """Resolve the design, run the load analysis, write its three files into ``out``.
 
     Args:
-        params: The drive's parameters.
+        params: The drive's parameters, or its resolved design.
         torque_nm: Wheel (output) torque, N m.
         speed_rpm: Worm speed, 1/min.
         out: Output folder (created).
@@ -200,7 +200,7 @@ def run_load(
     Raises:
         DesignError: The design, or errors the design cannot take.
     """
-    design = resolve(params)
+    design = as_design(params)
     errors = errors if errors is not None else AssemblyErrors()
     if not errors.is_zero:
         check_errors(design, errors)

@@ -19,7 +19,7 @@ from ..export.json_file import write_json
 from ..export.png import write_png
 from ..geometry.design import Design
 from ..geometry.params import DriveParams
-from ..geometry.rules import resolve
+from ..geometry.rules import as_design
 from ..load.stiffness import (
     DEFAULT_POINTS,
     LOST_MOTION_FRACTION,
@@ -120,7 +120,7 @@ class StiffnessRun:
 
 
 def run_stiffness(
-    params: DriveParams,
+    params: DriveParams | Design,
     torque_nm: float,
     out: str | Path,
     errors: AssemblyErrors | None = None,
@@ -133,7 +133,7 @@ def run_stiffness(
     """Resolve the design, take the loop, write its three files into ``out``.
 
     Args:
-        params: The drive's parameters.
+        params: The drive's parameters, or its resolved design.
         torque_nm: Rated wheel torque, N m.
         out: Output folder (created).
         errors: Assembly errors (``None``: nominal).
@@ -146,7 +146,7 @@ def run_stiffness(
     Raises:
         ArgumentError, DesignError: As :func:`rollerworm.load.stiffness.stiffness`.
     """
-    design = resolve(params)
+    design = as_design(params)
     result = stiffness(
         design,
         torque_nm,

@@ -24,7 +24,7 @@ from ..export.png import write_png
 from ..geometry.design import Design
 from ..geometry.envelope import FLANKS
 from ..geometry.params import DriveParams
-from ..geometry.rules import resolve
+from ..geometry.rules import as_design
 from ..geometry.units import finite_or_none
 
 TCA_COLUMNS = (
@@ -137,7 +137,7 @@ class TcaRun:
 
 
 def run_tca(
-    params: DriveParams,
+    params: DriveParams | Design,
     errors: AssemblyErrors | None = None,
     steps: int = DEFAULT_STEPS,
     split_shift: float = 0.0,
@@ -147,7 +147,7 @@ def run_tca(
     """Resolve the design, run the tooth contact analysis, write the files into ``out``.
 
     Args:
-        params: The drive's parameters.
+        params: The drive's parameters, or its resolved design.
         errors: The assembly errors (``None``: nominal).
         steps: Worm angle steps over one wheel pitch.
         split_shift: Split worm: axial shift of section B against A, mm.
@@ -158,7 +158,7 @@ def run_tca(
         DesignError: The design, or errors the design cannot take.
         ArgumentError: ``steps`` or ``split_shift`` out of range.
     """
-    design = resolve(params)
+    design = as_design(params)
     errors = errors if errors is not None else AssemblyErrors()
     check_errors(design, errors)
     check_split_shift(split_shift, design.layout)
@@ -166,6 +166,8 @@ def run_tca(
     sens = sensitivity(design, steps=steps) if with_sensitivity else None
     paths: list[Path] = []
     if out is not None:
-        nominal = tca(design, None, steps=steps, find_shift=False)
+        # without errors or a shift the analysis is the nominal one: drawn once
+        same = errors.is_zero and split_shift == 0.0
+        nominal = None if same else tca(design, None, steps=steps, find_shift=False)
         paths = write_tca(out, design, result, nominal, sens)
     return TcaRun(design, result, sens, tuple(paths), tca_document(result, sens))

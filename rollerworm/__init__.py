@@ -204,3 +204,40 @@ def __getattr__(name: str) -> Any:
 
 def __dir__() -> list[str]:
     return sorted(set(globals()) | set(_NUMPY_NAMES) | set(_LAZY))
+
+
+NOTEBOOK_TYPES = (
+    ("rollerworm.geometry.design", "Design"),
+    ("rollerworm.contact.tca", "TcaResult"),
+    ("rollerworm.inspection.inspect", "InspectionResult"),
+)
+"""Classes shown in notebooks as their table and a thumbnail (:mod:`.figures.notebook`)."""
+
+
+def _notebook_html(obj: Any) -> str:
+    from .figures.notebook import notebook_html
+
+    return notebook_html(obj)
+
+
+def register_notebook_display(formatter: Any) -> None:
+    """Show designs, tca results and inspections as their table with a thumbnail in
+    ``formatter``, an IPython HTML formatter (``get_ipython().display_formatter.formatters
+    ["text/html"]``). Done on ``import rollerworm`` inside IPython; by name, so nothing is
+    imported until an object is shown (matplotlib only then)."""
+    for module, name in NOTEBOOK_TYPES:
+        formatter.for_type_by_name(module, name, _notebook_html)
+
+
+def _register_in_ipython() -> None:
+    """:func:`register_notebook_display` in the running IPython shell, if any (IPython is not
+    imported when it is not running already)."""
+    import sys
+
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is not None:
+        register_notebook_display(shell.display_formatter.formatters["text/html"])
+
+
+_register_in_ipython()

@@ -116,6 +116,11 @@ EXAMPLES: tuple[Example, ...] = (
     ),
     Example("build", ("build", SAMPLE, "--out", "{out}"), proof=True),
     Example(
+        "report",
+        ("report", SAMPLE, "--out", "{out}", "--torque", "50", "--speed", "30"),
+        proof=True,
+    ),
+    Example(
         "explore",
         (
             "explore",
@@ -149,6 +154,7 @@ COMMANDS = (
     "stiffness",
     "probe-plan",
     "inspect",
+    "report",
 )
 # every command's --help, shown on its page as the option reference (argparse wraps at COLUMNS)
 EXAMPLES += tuple(Example(f"{command}-help", (command, "--help")) for command in COMMANDS)

@@ -286,6 +286,53 @@ ROWS = [
         ["check", "{sample}", "--set", "roller_radius=12"],
         "roller_radius",
     ),
+    # --- report options
+    ("report-no-out", ["report", "{sample}"], "--out"),
+    (
+        "report-torque-without-speed",
+        ["report", "{sample}", "--out", "{out}", "--torque", "5"],
+        "--speed",
+    ),
+    (
+        "report-speed-without-torque",
+        ["report", "{sample}", "--out", "{out}", "--speed", "30"],
+        "--torque",
+    ),
+    (
+        "report-negative-torque",
+        ["report", "{sample}", "--out", "{out}", "--torque", "-5", "--speed", "30"],
+        "--torque",
+    ),
+    (
+        "report-nan-speed",
+        ["report", "{sample}", "--out", "{out}", "--torque", "5", "--speed", "nan"],
+        "--speed",
+    ),
+    (
+        "report-samples-without-file",
+        ["report", "{sample}", "--out", "{out}", "--samples", "9"],
+        "--samples",
+    ),
+    (
+        "report-missing-tolerances",
+        ["report", "{sample}", "--out", "{out}", "--tolerances", "{missing}"],
+        "does not exist",
+    ),
+    (
+        "report-zero-samples",
+        ["report", "{sample}", "--out", "{out}", "--tolerances", "{sample}", "--samples", "0"],
+        "samples",
+    ),
+    (
+        "report-unknown-error",
+        ["report", "{sample}", "--out", "{out}", "--error", "wobble=1"],
+        "wobble",
+    ),
+    (
+        "report-colliding-rollers",
+        ["report", "{sample}", "--out", "{out}", "--set", "roller_radius=12"],
+        "roller_radius",
+    ),
 ]
 
 # rows run again as a subprocess: one per command, and the cases most likely to escape
@@ -296,6 +343,7 @@ SUBPROCESS_ROWS = [
     "sweep-values-two-fields",
     "check-zero-steps",
     "check-worm-garbage-step",
+    "report-torque-without-speed",
 ]
 
 

@@ -1,6 +1,6 @@
 """The layers import one way: parallel -> geometry -> contact -> load -> machining -> tolerance ->
-inspection -> cad -> checker -> export -> exploration -> figures -> pipelines -> cli (and the
-package face).
+inspection -> cad -> checker -> export -> exploration -> figures -> report -> pipelines -> cli (and
+the package face).
 
 Every module's imports are read from its source (``ast``), so a lazy import inside a function
 counts as much as one at the top. A layer may import from its own layer and the ones before it,
@@ -34,6 +34,7 @@ LAYERS = (
     "export",
     "exploration",
     "figures",
+    "report",
     "pipelines",
     "cli",
 )
@@ -54,6 +55,8 @@ THIRD_PARTY = {
     "export": {"numpy", "PIL"},
     "exploration": {"numpy", "optuna", "dask", "distributed", "tqdm"},
     "figures": {"numpy", "matplotlib", "mpl_toolkits", "PIL"},
+    # the page of report.html: the standard library only (its JavaScript is package data)
+    "report": set(),
     "pipelines": {"numpy", "tqdm"},
     "cli": {"numpy", "tqdm"},
 }
