@@ -153,6 +153,7 @@ def write_report(
         # the design rules and the grooves on the other core while OCP loads (as in build)
         job = fork.start(partial(design_and_grooves, params))
         from ..cad.model import build
+        from ..checker import cycle  # noqa: F401 - loaded while the design resolves (0.4 s)
 
         design, grooves = job.join()
         if not errors.is_zero:

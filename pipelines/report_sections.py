@@ -278,18 +278,38 @@ def _stiffness_section(d: dict, out: Path) -> Section:
 
 def _tolerance_section(d: dict, out: Path) -> Section:
     def quantile(q: dict) -> str:
+        if q["sampling_error"] is None:  # too few samples beyond the quantile to say
+            return f"{q['value']:.4g}"
         return f"{q['value']:.4g} +- {q['sampling_error']:.2g}"
 
     rows = tuple(
         (name, *(quantile(q[p]) for p in ("1%", "50%", "99%")))
         for name, q in d["quantiles_arcsec"].items()
     )
+    tables = [
+        Table(
+            f"{d['samples']} assemblies: quantiles with their sampling error, arcsec",
+            ("output", "1 %", "50 %", "99 %"),
+            rows,
+        )
+    ]
+    notes: tuple[str, ...] = ()
     contributions = d["contributions"]
-    errors = list(next(iter(contributions.values()))["by_error"])
-    shares = tuple(
-        (name, *(f"{c['by_error'][e]:.3g}" for e in errors), f"{c['r2']:.3g}")
-        for name, c in contributions.items()
-    )
+    if contributions:
+        errors = list(next(iter(contributions.values()))["by_error"])
+        shares = tuple(
+            (name, *(f"{c['by_error'][e]:.3g}" for e in errors), f"{c['r2']:.3g}")
+            for name, c in contributions.items()
+        )
+        tables.append(
+            Table(
+                "contributions (standardised regression, share of the variance)",
+                ("output", *errors, "R^2"),
+                shares,
+            )
+        )
+    else:
+        notes = ("too few samples for the contributions (tolerance.json holds none)",)
     jam = d["jam_fraction"]["value"]
     return Section(
         "tolerance",
@@ -298,17 +318,7 @@ def _tolerance_section(d: dict, out: Path) -> Section:
         "quantiles say what backlash and transmission error 98 % of the assembled drives fall "
         "between, the contributions which band drives them.",
         verdict=(Verdict.FAIL, f"{jam:.1%} jam") if jam > 0 else (Verdict.PASS, "none jams"),
-        tables=(
-            Table(
-                f"{d['samples']} assemblies: quantiles, arcsec",
-                ("output", "1 %", "50 %", "99 %"),
-                rows,
-            ),
-            Table(
-                "contributions (standardised regression, share of the variance)",
-                ("output", *errors, "R^2"),
-                shares,
-            ),
-        ),
+        tables=tuple(tables),
+        notes=notes,
         pictures=_png(out / "tolerance", "tolerance.png"),
     )

@@ -108,6 +108,7 @@ def test_narrow_groove_fails_as_interference_by_the_radius_difference(mesh_for):
     assert result.volume_mm3 > 0
 
 
+@pytest.mark.proof  # 10 s: the default set keeps under 5 min
 def test_wide_groove_fails_as_backlash_within_moment_arm_bounds(mesh_for):
     design = _design()
     result = check(design, mesh_for(SAMPLE, "roller_radius=7.05"), steps=STEPS, tolerance=TOL)
@@ -196,6 +197,7 @@ def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_f
     assert abs(result.backlash_arcsec) <= result.max_backlash_arcsec
 
 
+@pytest.mark.proof  # 10 s: the default set keeps under 5 min
 def test_cli_exit_codes_and_json(worm_for, capsys):
     import json
 
@@ -384,6 +386,7 @@ def test_analysis_csv_roller_is_the_cad_roller_the_contact_line_lies_on(tmp_path
         assert np.linalg.norm(w - (w @ axis) * axis) == pytest.approx(design.R, abs=1e-5)
 
 
+@pytest.mark.proof  # 10 s: the default set keeps under 5 min
 def test_cli_prints_no_placeholder_for_what_does_not_occur(worm_for, capsys):
     # a groove 0.05 mm wider: no worm vertex enters a part, no part meets the worm
     assert (

@@ -147,6 +147,7 @@ def test_interference_in_the_groove_bottom_is_detected(sample, fine_mesh):
     assert b.volume_mm3 == pytest.approx(a.volume_mm3, rel=1e-6, abs=1e-9)
 
 
+@pytest.mark.proof  # 10 s: the default set keeps under 5 min
 def test_failed_verification_meshes_everything_finely(sample, fine_mesh, monkeypatch):
     """If the coarse nodes were not all below the radius, the whole worm is meshed finely."""
     from OCP.BRepTools import BRepTools

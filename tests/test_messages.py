@@ -48,7 +48,7 @@ def test_top_level_help_names_every_command_in_plain_text(capsys):
     out = capsys.readouterr().out
     assert (
         "Commands: info, build, check, analyze, sweep, tca, load, machine, explore, tolerance, "
-        "stiffness, probe-plan, inspect." in " ".join(out.split())
+        "stiffness, probe-plan, inspect, report." in " ".join(out.split())
     )
     assert "``" not in out
 

@@ -97,9 +97,8 @@ def _worm_volume(*overrides, sample="paper-a75-z20"):
     return sf.volume(worm_of(sample, tuple(overrides)))
 
 
-@pytest.mark.parametrize(
-    "sample", ["paper-a75-z20", pytest.param("split", marks=pytest.mark.proof)]
-)
+@pytest.mark.proof  # 9 s each: the default set keeps under 5 min
+@pytest.mark.parametrize("sample", ["paper-a75-z20", "split"])
 def test_worm_keyway_removes_the_analytic_prism(sample):
     design = _design(*BORE, path=SAMPLES_DIR / f"{sample}.toml")
     plain = _worm_volume(*BORE, sample=sample)

@@ -183,9 +183,10 @@ def test_the_views_turn_rates_reproduce_the_assembly_placements():
     from rollerworm.cad.model import DriveModel
     from rollerworm.pipelines.report import part_rates
 
-    for config in ("paper-a75-z20.toml", "left-hand.toml", "z1-2.toml"):
-        design = resolve(load_params(ROOT / "samples" / config))
-        model = DriveModel(design, None, None, 0.0)  # placements need the design alone
+    sample = resolve(load_params(SAMPLE))
+    # the placements need the hand, the ratio and the centre distance alone
+    for design in (sample, replace(sample, hand=-1), replace(sample, z1=2, z2=31)):
+        model = DriveModel(design, None, None, 0.0)
         rates = part_rates(model)
         assert rates["worm"] == pytest.approx(-1.0)
         assert rates["wheel"] == pytest.approx(design.hand * design.z1 / design.z2)
@@ -242,3 +243,37 @@ def test_notebooks_show_a_design_and_a_tca_with_a_thumbnail(tmp_path):
         pixels = np.asarray(picture.convert("RGB"), dtype=float)
         assert (np.abs(pixels - 255).sum(-1) > 30).mean() > 0.05
     assert formatter(object()) is None  # other objects: IPython's own display
+
+
+@pytest.mark.proof
+def test_a_report_of_an_interfering_assembly_fails_and_shows_its_tolerances(tmp_path, capsys):
+    """Rollers 20 um oversize: the command exits 1 as ``check`` does, the page's check and tca
+    sections say so, and the tolerance section shows the quantiles ``tolerance.json`` holds."""
+    import json
+    import re
+
+    from rollerworm.cli import main
+
+    out = tmp_path / "report"
+    argv = ["report", str(SAMPLE), "--out", str(out), "--error", "roller_radius=0.02",
+            "--tolerances", str(ROOT / "samples" / "tolerances-a75-z20.toml"), "--samples", "16",
+            "--quiet"]  # fmt: skip
+    assert main(argv) == 1
+    assert "rollerworm report: FAIL" in capsys.readouterr().err
+    page = (out / "report.html").read_text(encoding="utf-8")
+    assert fetchable_references(page) == []
+
+    def section(key: str) -> str:
+        return re.search(rf"<section id='{key}'>(.*?)</section>", page, re.S).group(1)
+
+    assert "badge fail'>fails" in section("check")
+    assert "badge fail'>jams" in section("tca") and "roller_radius=0.02" in section("tca")
+    doc = json.loads((out / "tolerance" / "tolerance.json").read_text(encoding="utf-8"))
+    assert doc["samples"] == 16
+    q = doc["quantiles_arcsec"]["backlash_min_arcsec"]
+    shown = section("tolerance")
+    assert f"<td>{q['50%']['value']:.4g} +- {q['50%']['sampling_error']:.2g}</td>" in shown
+    # 16 samples leave no sampling error at 99 %, nor contributions: said, not made up
+    assert q["99%"]["sampling_error"] is None and f">{q['99%']['value']:.4g}</td>" in shown
+    assert "too few samples for the contributions" in shown
+    assert (out / "tolerance" / "samples.csv").exists()
