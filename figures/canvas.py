@@ -4,7 +4,9 @@ pair colours, axis labels, and the figure's PNG bytes for :func:`rollerworm.expo
 
 from __future__ import annotations
 
+import contextlib
 import io
+from collections.abc import Iterator
 from typing import Any, Literal
 
 from matplotlib import colormaps
@@ -41,8 +43,24 @@ def pair_colour(pair: int, n_pairs: int) -> Any:
     return colormaps["viridis"](0.85 * (pair - 1) / max(1, n_pairs - 1))
 
 
-def png_bytes(figure: Figure, dpi: int = DPI) -> bytes:
-    """The figure rendered as a PNG file's bytes at ``dpi`` dots per inch."""
+_RESOLUTION = [DPI]  # the dots per inch of png_bytes without its own: png_resolution's stack
+
+
+@contextlib.contextmanager
+def png_resolution(dpi: int) -> Iterator[None]:
+    """Render every figure at ``dpi`` dots per inch inside the block (unless it states its own):
+    the report's pictures are drawn at the page's width, not the files' 130 dpi."""
+    _RESOLUTION.append(dpi)
+    try:
+        yield
+    finally:
+        _RESOLUTION.pop()
+
+
+def png_bytes(figure: Figure, dpi: int | None = None) -> bytes:
+    """The figure rendered as a PNG file's bytes at ``dpi`` dots per inch (default
+    :data:`DPI`, or that of the enclosing :func:`png_resolution`)."""
+    dpi = _RESOLUTION[-1] if dpi is None else dpi
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=dpi)
     return buffer.getvalue()

@@ -11,13 +11,15 @@ What the page holds, and where it comes from:
 * the meshing analysis, the tca (nominal beside the errors), and with a torque the load and
   the stiffness loop: each command's own pipeline writes its own files into a sub-folder
   (``analyze/``, ``tca/``, ``load/``, ``stiffness/``), and the page shows their pictures and
-  figures; with a tolerance file, ``tolerance/`` too.
+  figures; with a tolerance file, ``tolerance/`` too. Their pictures are drawn at
+  :data:`FIGURE_DPI`, the page's width, where the commands draw theirs at 130 dpi.
 
 The analyses are numpy and matplotlib only, so they run in a forked child
-(:mod:`rollerworm.parallel.fork`) on the other core while this process builds, meshes and
-checks the solids (the check keeps to this process: its second process would compete for the
-same two cores). The tolerance run, on its own Dask cluster, follows the check. The page is
-written last and atomically: a folder without ``report.html`` is not a finished report.
+(:mod:`rollerworm.parallel.fork`) while this process builds, meshes and checks the solids
+(the check on two processes, as ``rollerworm check``); the design rules run in a child while
+this process loads OCP and the checker, as in ``rollerworm build``. The tolerance run, on its
+own Dask cluster, follows the check. The page is written last and atomically: a folder
+without ``report.html`` is not a finished report.
 """
 
 from __future__ import annotations
@@ -33,13 +35,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..contact.errors import AssemblyErrors
-from ..contact.tca import check_errors, check_steps
 from ..export.folder import ensure_writable_dir, locked_dir
 from ..export.text import write_text
 from ..geometry.design import Design
 from ..geometry.errors import DesignError
 from ..geometry.params import DriveParams
-from ..geometry.summary import describe
 from ..parallel import fork
 from ..parallel.blas import one_blas_thread
 from ..report.page import View, report_html
@@ -51,7 +51,7 @@ if TYPE_CHECKING:
     from ..tolerance.spec import ToleranceSpec
 
 VIEW_TOLERANCE = 0.02  # mm, the 3D view's mesh deflection (the sample: 56,000 worm triangles)
-CHECK_STEPS = 360  # the check's worm angles over one wheel pitch (as `rollerworm check`)
+FIGURE_DPI = 90  # the pictures at the page's width (1,080-1,350 pixels), not the files' 130
 TCA_STEPS = 360
 REPORT_STAGES = ("design", "solids", "check", "analyses", "tolerance", "page")
 PART_KINDS = {"worm": "worm", "disk": "wheel disk", "roller": "rollers", "pin": "pins"}
@@ -144,17 +144,23 @@ def write_report(
             progress(stage)
 
     errors = errors if errors is not None else AssemblyErrors()
-    steps = check_steps(steps)
-    if torque_nm is not None:
-        from ..load.analysis import load_inputs
-
-        load_inputs(torque_nm, speed_rpm)
     with one_blas_thread():
-        # the design rules and the grooves on the other core while OCP loads (as in build)
+        # the design rules and the grooves on the other core, first, while this process checks
+        # the arguments and loads OCP and the checker (as in build)
         job = fork.start(partial(design_and_grooves, params))
-        from ..cad.model import build
-        from ..checker import cycle  # noqa: F401 - loaded while the design resolves (0.4 s)
+        try:
+            from ..contact.tca import check_errors, check_steps
 
+            steps = check_steps(steps)
+            if torque_nm is not None:
+                from ..load.analysis import load_inputs
+
+                load_inputs(torque_nm, speed_rpm)
+            from ..cad.model import build
+            from ..checker import cycle  # noqa: F401 - loaded while the design resolves
+        except BaseException:
+            job.discard()
+            raise
         design, grooves = job.join()
         if not errors.is_zero:
             check_errors(design, errors)
@@ -210,18 +216,21 @@ def _analyses(
     """The commands' own pipelines, each into its sub-folder (the forked child's work: numpy
     and matplotlib only); returns the design's summary (:func:`describe`) and the files
     written."""
+    from ..figures.canvas import png_resolution
+    from ..geometry.summary import describe
     from .analysis import run_analyze
     from .tca import run_tca
 
-    paths = list(run_analyze(design, 0.0, "fixed", out / "analyze").paths)
-    paths += run_tca(design, errors, steps, out=out / "tca").paths
-    if torque_nm is not None and speed_rpm is not None:
-        from .load import run_load
-        from .stiffness import run_stiffness
+    with png_resolution(FIGURE_DPI):
+        paths = list(run_analyze(design, 0.0, "fixed", out / "analyze").paths)
+        paths += run_tca(design, errors, steps, out=out / "tca").paths
+        if torque_nm is not None and speed_rpm is not None:
+            from .load import run_load
+            from .stiffness import run_stiffness
 
-        # at the load and stiffness commands' own defaults (24 worm angles, 20 torques)
-        paths += run_load(design, torque_nm, speed_rpm, out / "load", errors).paths
-        paths += run_stiffness(design, torque_nm, out / "stiffness", errors).paths
+            # at the load and stiffness commands' own defaults (24 worm angles, 20 torques)
+            paths += run_load(design, torque_nm, speed_rpm, out / "load", errors).paths
+            paths += run_stiffness(design, torque_nm, out / "stiffness", errors).paths
     return describe(design), [str(p) for p in paths]
 
 

@@ -100,6 +100,7 @@ def test_sample_worm_passes_with_backlash_under_default_limit(mesh_for):
     assert np.all(result.flank_contacts > 0)
 
 
+@pytest.mark.proof  # 9-15 s: the default set keeps under 5 min
 def test_narrow_groove_fails_as_interference_by_the_radius_difference(mesh_for):
     result = check(_design(), mesh_for(SAMPLE, "roller_radius=6.97"), steps=STEPS, tolerance=TOL)
     assert result.interference and not result.passed
@@ -188,6 +189,7 @@ def test_radius_errors_that_differ_between_rollers_are_refused_by_the_check(mesh
         check(design, mesh_for(SAMPLE), steps=STEPS, tolerance=TOL, errors={"roller_radius": radii})
 
 
+@pytest.mark.proof  # 9-15 s: the default set keeps under 5 min
 def test_split_sections_touch_only_their_working_flank_with_zero_backlash(mesh_for):
     design = _design(SPLIT)
     result = check(design, mesh_for(SPLIT), steps=STEPS, tolerance=TOL)

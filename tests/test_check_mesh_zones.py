@@ -113,6 +113,7 @@ def test_assembly_errors_reclassify_the_faces(sample):
     assert nominal - 0.06 < tilted.radius < nominal - 0.04
 
 
+@pytest.mark.proof  # 9-15 s: the default set keeps under 5 min
 def test_zoned_check_equals_the_fine_check(sample, fine_mesh):
     """`check` of the STEP file (zoned) against the all-fine mesh: the same figures, far fewer
     triangles; a zoned mesh cannot be checked where it is coarse."""

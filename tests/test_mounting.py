@@ -108,6 +108,7 @@ def test_worm_keyway_removes_the_analytic_prism(sample):
     assert plain - keyed == pytest.approx(expected, rel=1e-6)
 
 
+@pytest.mark.proof  # 9-15 s: the default set keeps under 5 min
 def test_double_d_flats_add_the_two_segments():
     design = _design(*BORE)
     plain = _worm_volume(*BORE)

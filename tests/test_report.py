@@ -277,3 +277,21 @@ def test_a_report_of_an_interfering_assembly_fails_and_shows_its_tolerances(tmp_
     assert q["99%"]["sampling_error"] is None and f">{q['99%']['value']:.4g}</td>" in shown
     assert "too few samples for the contributions" in shown
     assert (out / "tolerance" / "samples.csv").exists()
+
+
+def test_the_report_draws_its_pictures_at_its_own_resolution():
+    import io
+
+    from PIL import Image
+
+    from rollerworm.figures.canvas import DPI, new_figure, png_bytes, png_resolution
+
+    def width(data: bytes) -> int:
+        return Image.open(io.BytesIO(data)).size[0]
+
+    fig = new_figure(4.0, 2.0)
+    assert width(png_bytes(fig)) == 4 * DPI
+    with png_resolution(90):
+        assert width(png_bytes(fig)) == 360
+        assert width(png_bytes(fig, dpi=50)) == 200  # a figure's own resolution wins
+    assert width(png_bytes(fig)) == 4 * DPI
