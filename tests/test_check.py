@@ -430,6 +430,7 @@ def test_cli_prints_no_placeholder_for_what_does_not_occur(worm_for, capsys):
     assert 1 <= data["worst_backlash"]["roller"] <= 20
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_negative_backlash_is_explained_as_no_free_position(worm_for, capsys):
     assert (
         main(

@@ -136,6 +136,7 @@ def test_zoned_check_equals_the_fine_check(sample, fine_mesh):
         check(design, worm=zoned, steps=4, errors={"centre_distance": -0.1})
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_interference_in_the_groove_bottom_is_detected(sample, fine_mesh):
     """Rollers 0.3 mm too close reach the groove bottom: the zoned check meshes it finely and
     finds the interference the all-fine check finds."""

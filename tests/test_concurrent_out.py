@@ -113,6 +113,7 @@ def held(tmp_path):
         proc.wait()
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_second_build_into_the_same_folder_is_refused_and_the_first_completes(tmp_path):
     out = tmp_path / "out"
     args = ("build", str(SAMPLE), "--out", str(out), "--quiet")

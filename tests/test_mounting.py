@@ -117,6 +117,7 @@ def test_double_d_flats_add_the_two_segments():
     assert flat - plain == pytest.approx(2 * _segment(4.0, 3.2) * design.worm_length, rel=1e-6)
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_set_screw_hole_is_drilled_from_the_bore_to_the_groove_bottom():
     design = _design(*BORE)
     plain = _worm_volume(*BORE)

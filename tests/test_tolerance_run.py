@@ -39,6 +39,7 @@ def test_one_uniform_error_stays_between_the_tca_at_its_band_ends(sample_params,
     assert shares["r2"] > 0.95
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_a_split_worm_is_adjusted_within_its_range_and_the_rest_recorded():
     from rollerworm.geometry.params import load_params
 

@@ -51,6 +51,7 @@ def test_the_family_that_came_out_empty_builds_and_passes_the_audit(length):
     assert sf.volume(worm.shape) == pytest.approx(predicted, rel=2e-5)
 
 
+@pytest.mark.proof  # 5-18 s: the default set keeps under 5 min
 def test_a_length_whose_half_sits_on_a_rounding_step_is_sewn():
     # the growth grid's two-turn worm: its half length -7.8539815 and the trim curves' ends
     # (4e-15 off) were rounded to two nodes of the chamfer's face walk, which then lost both
