@@ -20,15 +20,7 @@ from OCP.gp import gp_Ax1, gp_Dir, gp_Pnt, gp_Trsf
 from OCP.Quantity import Quantity_Color, Quantity_ColorRGBA, Quantity_TypeOfColor
 
 from ..geometry.design import Design
-
-# sRGB, 0..1, by part kind
-COLOURS = {
-    "worm": (0.55, 0.6, 0.68),
-    "disk": (0.25, 0.45, 0.7),
-    "roller": (0.9, 0.55, 0.15),
-    "pin": (0.75, 0.75, 0.75),
-}
-_OTHER = (0.7, 0.7, 0.7)  # sRGB of a part of no known kind
+from .colours import part_rgb
 
 
 @dataclass(frozen=True)
@@ -68,19 +60,6 @@ def wheel_placement(design: Design, phi1: float) -> gp_Trsf:
     frame = gp_Trsf()
     frame.SetValues(-1, 0, 0, design.a, 0, 0, 1, 0, 0, 1, 0, 0)
     return frame.Multiplied(turn)
-
-
-def part_kind(name: str) -> str:
-    """The kind of a named part (``worm``, ``disk``, ``roller``, ``pin``).
-
-    ``roller_01`` -> ``roller``.
-    """
-    return name.split("_")[0]
-
-
-def part_rgb(name: str) -> tuple[float, float, float]:
-    """The sRGB colour (0..1) of a named part, by its kind (:data:`COLOURS`)."""
-    return COLOURS.get(part_kind(name), _OTHER)
 
 
 def part_colour(name: str) -> Quantity_ColorRGBA:

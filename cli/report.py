@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ..geometry.errors import DesignError
 from .options import assembly_errors, check_out_dir, error_option, hold_out, number_option
 
 
@@ -40,11 +41,29 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=0, help="seed of the samples (default 0)")
 
 
+def _check_pairs(args: argparse.Namespace) -> None:
+    """Refuse a torque without a speed (or the other way round), and samples without a file.
+
+    Raises:
+        DesignError: Naming the option (``--speed``, ``--torque``, ``--samples``).
+    """
+    if (args.torque is None) != (args.speed is None):
+        missing, given = ("--speed", "--torque") if args.speed is None else ("--torque", "--speed")
+        raise DesignError(
+            f"{missing} must be given with {given}: the load section needs both (the "
+            "stiffness loop takes the torque)",
+            missing,
+        )
+    if args.samples is not None and args.tolerances is None:
+        raise DesignError("--samples needs --tolerances TOL.toml", "--samples")
+
+
 def run(args: argparse.Namespace, params) -> int:
     """``rollerworm report``: write the page; 0 when the check passes, 1 when it fails."""
-    from ..pipelines.report import REPORT_STAGES, check_report_inputs, write_report
+    from ..pipelines.report import REPORT_STAGES, write_report
 
     # every option is checked before the folder is created
+    _check_pairs(args)
     errors = assembly_errors(args)
     torque, speed = (
         None if value is None else number_option(value, flag, 0.0, lo_open=True, unit=unit)
@@ -53,7 +72,6 @@ def run(args: argparse.Namespace, params) -> int:
             (args.speed, "--speed", "1/min"),
         )
     )
-    check_report_inputs(torque, speed, args.samples, args.tolerances is not None)
     spec, samples = None, 200
     if args.tolerances is not None:
         from ..pipelines.tolerance import check_samples

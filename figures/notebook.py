@@ -16,14 +16,13 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..cad.colours import COLOURS
 from ..contact.tca import TcaResult
 from ..geometry.design import Design
 from ..inspection.inspect import InspectionResult
 from .canvas import FLANK_STYLE, new_figure, png_bytes
 
 THUMBNAIL_DPI = 64  # 4.5 x 3 inches: 288 x 192 pixels
-COLOURS = {"worm": (0.55, 0.6, 0.68), "disk": (0.25, 0.45, 0.7), "roller": (0.9, 0.55, 0.15)}
-"""sRGB of the part kinds, as the CAD colours them (:data:`rollerworm.cad.assembly.COLOURS`)."""
 
 
 def design_thumbnail(design: Design):

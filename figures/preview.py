@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..cad.assembly import part_rgb
+from ..cad.colours import part_rgb
 from ..cad.tessellation import tessellate
 from ..geometry.choices import hand_of_sign
 from ..geometry.design import Design

@@ -425,6 +425,7 @@ def _write_meshes(
 
 def mesh_part(name: str, vertices: np.ndarray, triangles: np.ndarray) -> MeshPart:
     """The named part's mesh with its kind and colour (:mod:`rollerworm.cad.assembly`)."""
-    from ..cad.assembly import part_kind, part_linear_rgb
+    from ..cad.assembly import part_linear_rgb
+    from ..cad.colours import part_kind
 
     return MeshPart(name, part_kind(name), part_linear_rgb(name), vertices, triangles)

@@ -38,7 +38,6 @@ from ..contact.errors import AssemblyErrors
 from ..export.folder import ensure_writable_dir, locked_dir
 from ..export.text import write_text
 from ..geometry.design import Design
-from ..geometry.errors import DesignError
 from ..geometry.params import DriveParams
 from ..parallel import fork
 from ..parallel.blas import one_blas_thread
@@ -76,25 +75,6 @@ class ReportRun:
     check: CheckResult
     files: tuple[Path, ...]
     timings: dict[str, float]
-
-
-def check_report_inputs(
-    torque_nm: float | None, speed_rpm: float | None, samples: int | None, has_tolerances: bool
-) -> None:
-    """Refuse a torque without a speed (or the other way round), and samples without a file.
-
-    Raises:
-        DesignError: Naming the option (``--speed``, ``--torque``, ``--samples``).
-    """
-    if (torque_nm is None) != (speed_rpm is None):
-        missing = "--speed" if speed_rpm is None else "--torque"
-        raise DesignError(
-            f"{missing} must be given with {'--torque' if missing == '--speed' else '--speed'}: "
-            "the load section needs both (the stiffness loop takes the torque)",
-            missing,
-        )
-    if samples is not None and not has_tolerances:
-        raise DesignError("--samples needs --tolerances TOL.toml", "--samples")
 
 
 def write_report(
@@ -186,7 +166,7 @@ def write_report(
 
                 run = run_tolerance(params, tolerances, samples, seed, out=out / "tolerance")
                 tolerance_doc = run.document
-                files += [str(p) for p in run.paths]
+                files += run.paths
                 done("tolerance")
             sections = report_sections(
                 design, summary, out, checked, errors, torque_nm, tolerance_doc
@@ -201,7 +181,7 @@ def write_report(
             write_text(page, report_html(title, subtitle, sections, view))
             done("page")
     timings["total_s"] = round(time.perf_counter() - t0, 3)
-    paths = tuple(Path(p) for p in files) + (out / "assembly.glb", page)
+    paths = (*files, out / "assembly.glb", page)
     return ReportRun(design, page, page.stat().st_size, checked, paths, timings)
 
 
@@ -212,7 +192,7 @@ def _analyses(
     speed_rpm: float | None,
     errors: AssemblyErrors,
     steps: int,
-) -> tuple[dict[str, Any], list[str]]:
+) -> tuple[dict[str, Any], list[Path]]:
     """The commands' own pipelines, each into its sub-folder (the forked child's work: numpy
     and matplotlib only); returns the design's summary (:func:`describe`) and the files
     written."""
@@ -231,7 +211,7 @@ def _analyses(
             # at the load and stiffness commands' own defaults (24 worm angles, 20 torques)
             paths += run_load(design, torque_nm, speed_rpm, out / "load", errors).paths
             paths += run_stiffness(design, torque_nm, out / "stiffness", errors).paths
-    return describe(design), [str(p) for p in paths]
+    return describe(design), paths
 
 
 def part_rates(model) -> dict[str, float]:
@@ -287,7 +267,6 @@ def _view(model, glb: bytes, disk) -> View:
         "root": "drive",
         "worm_rate": rates["worm"],
         "wheel_rate": rates["wheel"],
-        "ratio": design.z2 / design.z1,
         "kinds": PART_KINDS,
         # the plane across the roller axes, at the worm's reference radius by default: what
         # lies nearer the worm axis is cut away, showing the worm's section with the rollers'

@@ -165,7 +165,8 @@ def test_glb_reads_back_with_trimesh_exactly_as_trimeshs_own_writer_gives_it(tmp
     from trimesh.visual import TextureVisuals
     from trimesh.visual.material import PBRMaterial
 
-    from rollerworm.cad.assembly import part_colour, part_kind
+    from rollerworm.cad.assembly import part_colour
+    from rollerworm.cad.colours import part_kind
     from rollerworm.export.glb import _GLTF_Y_UP, write_glb
 
     parts = _parts()

@@ -322,7 +322,7 @@ def test_worm_step_is_one_named_coloured_product(tmp_path):
     from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
     from OCP.XCAFDoc import XCAFDoc_ColorType
 
-    from rollerworm.cad.assembly import COLOURS
+    from rollerworm.cad.colours import COLOURS
     from rollerworm.cad.step_io import label_name
     from rollerworm.export.step import write_step_shape
 

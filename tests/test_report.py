@@ -150,7 +150,9 @@ def test_write_glb_writes_the_bytes_it_returns(tmp_path):
                     np.array([[0, 1, 2], [0, 3, 1], [1, 3, 2], [0, 2, 3]]))  # fmt: skip
     data = write_glb(tmp_path / "a.glb", [part], root="drive")
     assert data == (tmp_path / "a.glb").read_bytes() == glb_bytes([part], root="drive")
+    # the GLB header (glTF 2.0, section 4.4): magic, version 2, the file's whole length
     assert data[:4] == b"glTF"
+    assert np.frombuffer(data[4:12], dtype="<u4").tolist() == [2, len(data)]
 
 
 def test_the_design_table_says_what_set_each_value():

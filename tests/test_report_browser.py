@@ -22,6 +22,7 @@ from conftest import SAMPLE
 from PIL import Image
 from test_report import fetchable_references
 
+from rollerworm.cad.colours import COLOURS
 from rollerworm.geometry.params import load_params
 from rollerworm.pipelines.report import PART_KINDS, write_report
 
@@ -42,8 +43,8 @@ CHROMIUM_ARGS = [
     "--disable-quic",
 ]
 SECTIONS = ("view", "design", "limits", "check", "meshing", "tca", "load", "stiffness")
-# sRGB of each part kind (rollerworm.cad.assembly.COLOURS), shaded by the lights
-KINDS = {"worm": (0.55, 0.6, 0.68), "disk": (0.25, 0.45, 0.7), "roller": (0.9, 0.55, 0.15)}
+# sRGB of the part kinds the canvas must show, shaded by the lights (pins are grey: no hue)
+KINDS = {kind: COLOURS[kind] for kind in ("worm", "disk", "roller")}
 
 
 @pytest.fixture(scope="module")
