@@ -519,7 +519,11 @@ def _misplaced(mats: dict, placement, design: Design, phi1: float, phi2_0: float
 
 
 PARALLEL_STEPS = 48
-"""From this many steps on, :func:`check` runs every second step in a forked child."""
+"""From this many steps on, :func:`check` runs every second step in a second process."""
+
+STEP_BLOCK = 16
+"""Steps whose rollers :func:`~.prefilter.flag_rollers` tests together (neighbours in worm
+angle: a roller's boxes at those steps overlap, so one grid query serves them)."""
 
 
 def _steps(
@@ -555,57 +559,70 @@ def _steps(
     for kind in PART_KINDS:
         f[f"pen_{kind}"], f[f"vol_{kind}"] = np.zeros(n), np.zeros(n)
         f[f"pen_j_{kind}"], f[f"vol_j_{kind}"] = np.zeros(n, int), np.zeros(n, int)
-    iterator = enumerate(which)
+    bar = None
     if progress:
         from tqdm import tqdm
 
-        iterator = tqdm(iterator, total=n, desc="check", unit="step", leave=False)
-    for k, step in iterator:
-        p1 = float(phi1[step])
-        c = step_clearance(w.cand, design, geom, p1, phase, tolerance, placement)
-        f["upper"][k], f["lower"][k] = c.upper, c.lower
-        f["up_j"][k], f["lo_j"][k] = c.upper_roller, c.lower_roller
-        f["in_contact"][k] = int(c.touching.any(1).sum())
-        f["flank_contacts"][k] = c.touching.sum(0)
-        if design.layout == Layout.SPLIT:
-            f["passive"][k] = int(
-                np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
-                + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0))
-            )
-        phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
-        mats = dict(enumerate(roller_affine(design, p1, phi2_0 + np.arange(z2) * pitch)))
-        if placement is not None:
-            mats = _misplaced(mats, placement, design, p1, phi2_0)
-        placed = placed_parts(w.wedges, w.solids, mats, mats[0])
-        flags: tuple[dict[int, dict[str, bool]], bool] | None = None
-        exact = None
+        bar = tqdm(total=n, desc="check", unit="step", leave=False)
+    for block in range(0, n, STEP_BLOCK):
+        ks = range(block, min(n, block + STEP_BLOCK))
+        at = []  # per step of the block: the parts' poses and the parts whose box meets the worm
+        for k in ks:
+            p1 = float(phi1[which[k]])
+            c = step_clearance(w.cand, design, geom, p1, phase, tolerance, placement)
+            f["upper"][k], f["lower"][k] = c.upper, c.lower
+            f["up_j"][k], f["lo_j"][k] = c.upper_roller, c.lower_roller
+            f["in_contact"][k] = int(c.touching.any(1).sum())
+            f["flank_contacts"][k] = c.touching.sum(0)
+            if design.layout == Layout.SPLIT:
+                f["passive"][k] = int(
+                    np.sum(c.touching[:, 1] & (c.touching_z[:, 1] < 0))
+                    + np.sum(c.touching[:, 0] & (c.touching_z[:, 0] > 0))
+                )
+            for kind in PART_KINDS:
+                j = int(np.argmax(c.depth[kind]))
+                f[f"pen_j_{kind}"][k], f[f"pen_{kind}"][k] = j, c.depth[kind][j]
+            phi2_0 = float(design.envelope.wheel_angle(p1, 0, z2)) + phase
+            mats = dict(enumerate(roller_affine(design, p1, phi2_0 + np.arange(z2) * pitch)))
+            if placement is not None:
+                mats = _misplaced(mats, placement, design, p1, phi2_0)
+            at.append((p1, mats, placed_parts(w.wedges, w.solids, mats, mats[0])))
+        hits = None
         if tris is not None:
-            hits = flag_rollers(tris, {j: mats[j] for j in placed[0]}, radii, slabs)
-            exact, f["n_clip"][k] = part_volumes(w.prisms, hits, mats, z2)
-            # rollers and pins have their volumes: only the disk may go to manifold3d
-            flags = (
-                {},
-                placed[1] is not None
-                and flag_disk(tris, mats[0], (-geom.a, 0.0), *bounds["wheel"]),
+            hits = flag_rollers(
+                tris, [{j: mats[j] for j in placed[0]} for _, mats, placed in at], radii, slabs
             )
-        v, f["tested"][k], f["n_bool"][k] = step_volumes(
-            w.wedges,
-            w.solids,
-            mats,
-            mats[0],
-            z2,
-            p1,
-            geom.u_min - tolerance - w.reach,
-            flags,
-            placed,
-        )
-        if exact is not None:
-            v.update(exact)
-        for kind in PART_KINDS:
-            j = int(np.argmax(c.depth[kind]))
-            f[f"pen_j_{kind}"][k], f[f"pen_{kind}"][k] = j, c.depth[kind][j]
-            j = int(np.argmax(v[kind]))
-            f[f"vol_j_{kind}"][k], f[f"vol_{kind}"][k] = j, v[kind][j]
+        for i, (k, (p1, mats, placed)) in enumerate(zip(ks, at)):
+            flags: tuple[dict[int, dict[str, bool]], bool] | None = None
+            exact = None
+            if hits is not None:
+                exact, f["n_clip"][k] = part_volumes(w.prisms, hits[i], mats, z2)
+                # rollers and pins have their volumes: only the disk may go to manifold3d
+                flags = (
+                    {},
+                    placed[1] is not None
+                    and flag_disk(tris, mats[0], (-geom.a, 0.0), *bounds["wheel"]),
+                )
+            v, f["tested"][k], f["n_bool"][k] = step_volumes(
+                w.wedges,
+                w.solids,
+                mats,
+                mats[0],
+                z2,
+                p1,
+                geom.u_min - tolerance - w.reach,
+                flags,
+                placed,
+            )
+            if exact is not None:
+                v.update(exact)
+            for kind in PART_KINDS:
+                j = int(np.argmax(v[kind]))
+                f[f"vol_j_{kind}"][k], f[f"vol_{kind}"][k] = j, v[kind][j]
+        if bar is not None:
+            bar.update(len(ks))
+    if bar is not None:
+        bar.close()
     return f
 
 

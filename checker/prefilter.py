@@ -34,12 +34,16 @@ polar angle; a part's query covers the grid cells of its bounding box, cut at ``
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 MARGIN = 1e-6  # mm added to every radius: round-off of the transforms, never fewer booleans
 _SLACK = 1e-9  # mm: the centroid ball's bound rejects nothing that round-off could let through
+# mm added to every bound of flag_rollers' batched tests: their transforms round off
+# differently from the exact per-step test's, and they must keep all that it keeps
+_BATCH_SLACK = 1e-9
 _NEXT = np.array([1, 2, 0])
 
 
@@ -124,6 +128,9 @@ class WormTriangles:
         z0, dz, nz: Grid origin, cell size and cell count along the worm axis, mm.
         npsi: Cells over the polar angle ``[0, 2 pi)``.
         start, ids: CSR lists: cell ``c = iz * npsi + ip`` holds ``ids[start[c]:start[c+1]]``.
+        points: (m, 3) the mesh's vertices, mm.
+        corner: (n, 3) each triangle's corners in ``points``: ``tri == points[corner]``.
+        edge2: (n,) the square of each triangle's longest edge, mm^2.
     """
 
     tri: np.ndarray
@@ -136,6 +143,9 @@ class WormTriangles:
     npsi: int
     start: np.ndarray
     ids: np.ndarray
+    points: np.ndarray
+    corner: np.ndarray
+    edge2: np.ndarray
 
     @classmethod
     def of(
@@ -148,7 +158,9 @@ class WormTriangles:
         """
         r_all = np.hypot(vertices[:, 0], vertices[:, 1])
         keep = r_all[faces].max(axis=1) >= r_min
-        tri = np.ascontiguousarray(vertices[faces[keep]], dtype=np.float64)
+        points = np.ascontiguousarray(vertices, dtype=np.float64)
+        corner = np.ascontiguousarray(faces[keep], dtype=np.intp)
+        tri = points[corner]
         n = len(tri)
         zlo, zhi = tri[..., 2].min(1), tri[..., 2].max(1)
         z0 = float(zlo.min()) if n else 0.0
@@ -178,7 +190,11 @@ class WormTriangles:
         r_max = float(r_all.max()) if len(r_all) else 0.0
         centre = tri.mean(axis=1)
         spread = np.linalg.norm(tri - centre[:, None, :], axis=2).max(axis=1)
-        return cls(tri, centre, spread, r_max, z0, float(dz), nz, npsi, start, owner[order])
+        edge2 = ((tri - tri[:, _NEXT]) ** 2).sum(axis=2).max(axis=1)
+        return cls(
+            tri, centre, spread, r_max, z0, float(dz), nz, npsi, start, owner[order], points,
+            corner, edge2,
+        )  # fmt: skip
 
     def near_box(self, box: np.ndarray) -> np.ndarray:
         """Ids of the triangles in the grid cells meeting the box ``[[min xyz], [max xyz]]``.
@@ -225,61 +241,126 @@ def _cylinder_box(mat: np.ndarray, radius: float, u0: float, u1: float) -> np.nd
     return np.array([ends.min(0) - ext, ends.max(0) + ext])
 
 
-def flag_rollers(tris: WormTriangles, mats: dict, radii: dict, slabs: dict) -> dict:
-    """The worm triangles that may meet the coaxial roller-frame cylinders (roller, pin).
+def flag_rollers(
+    tris: WormTriangles, steps: Sequence[dict], radii: dict, slabs: dict
+) -> list[dict]:
+    """The worm triangles that may meet the coaxial roller-frame cylinders (roller, pin), at
+    several steps at once.
+
+    Steps close in worm angle share the work: for each roller, one grid query covers its boxes
+    at every step, and the tests below run on all (step, triangle) pairs in a few array
+    operations, with :data:`_BATCH_SLACK` added to every bound so that they keep every
+    triangle the exact test keeps. The few triangles left (none at a clean step) are tested
+    exactly, per step, by :func:`_exact_hits`.
 
     Args:
         tris: The bucketed worm triangles.
-        mats: Roller index -> 3x4 rigid affine (roller frame -> worm frame).
+        steps: Per step: roller index -> 3x4 rigid affine (roller frame -> worm frame).
         radii: Part kind -> cylinder radius containing the shrunk part, mm.
         slabs: Part kind -> (u0, u1) range of the part along the roller axis, mm.
 
     Returns:
-        Roller index -> {part kind: (k, 3, 3) triangles in the roller frame, each once, that
-        meet the part's cylinder (within :data:`MARGIN`)}; a part is *flagged* when its array
-        is not empty. Every worm triangle meeting the part is among them.
+        Per step: roller index -> {part kind: (k, 3, 3) triangles in the roller frame, each
+        once, in the order of the worm mesh, that meet the part's cylinder (within
+        :data:`MARGIN`)}; a part is *flagged* when its array is not empty. Every worm triangle
+        meeting the part is among them.
     """
+    none = np.zeros((0, 3, 3))
+    out = [{j: dict.fromkeys(radii, none) for j in mats} for mats in steps]
     r_out = max(radii.values()) + MARGIN
     u_lo = min(s[0] for s in slabs.values())
     # no worm point has y_n = u above r_max: the cylinders' box stops there
     u_hi = min(max(s[1] for s in slabs.values()), tris.r_max + MARGIN)
-    none = np.zeros((0, 3, 3))
     if u_hi < u_lo:
-        return {j: dict.fromkeys(radii, none) for j in mats}
-    out = {}
+        return out
     seen = np.zeros(len(tris.tri), bool)
-    for j, mat in mats.items():
+    vseen = np.zeros(len(tris.points), bool)
+    slot = np.zeros(len(tris.points), np.intp)
+    eps = _BATCH_SLACK
+    for j in sorted({j for mats in steps for j in mats}):
+        at = [k for k, mats in enumerate(steps) if j in mats]
+        mat = np.stack([steps[k][j] for k in at])  # (S, 3, 4)
+        boxes = np.stack([_cylinder_box(m, r_out, u_lo, u_hi) for m in mat])
         # each id once, in order: a mask instead of np.unique (which sorts or hashes them)
-        near = tris.near_box(_cylinder_box(mat, r_out, u_lo, u_hi))
-        seen[near] = True
+        seen[tris.near_box(np.array([boxes[:, 0].min(0), boxes[:, 1].max(0)]))] = True
         ids = np.flatnonzero(seen)
         seen[ids] = False
-        hits = dict.fromkeys(radii, none)
-        if ids.size:
-            # cheap rejection on the ball about each centroid (most of a box's triangles lie
-            # wide of the cylinder); the survivors are tested exactly as before
-            c = _into_frame(tris.centre[ids], mat)
-            reach = tris.spread[ids] + _SLACK
-            ids = ids[
-                (np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
-                & (c[:, 2] + reach >= u_lo)
-                & (c[:, 2] - reach <= u_hi)
-            ]
-        if ids.size:
-            loc = tris.local(ids, mat)
-            zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)
-            sel = (zhi >= u_lo) & (zlo <= u_hi)
-            if sel.any():
-                loc, zlo, zhi = loc[sel], zlo[sel], zhi[sel]
-                d = _point_triangle_distance_2d(0.0, 0.0, loc[..., :2])
-                for kind, r in radii.items():
-                    u0, u1 = slabs[kind]
-                    hit = np.nonzero((d < r + MARGIN) & (zhi >= u0) & (zlo <= u1))[0]
-                    if hit.size:  # exact: only the part of the triangle inside the slab
-                        hit = hit[_slab_axis_distance(loc[hit], u0, u1) < r + MARGIN]
-                    hits[kind] = loc[hit]
-        out[j] = hits
+        if not ids.size:
+            continue
+        rot, shift = mat[:, :, :3], mat[:, :, 3]
+        # the triangles' corners at every step, each corner once; a point p of a triangle
+        # with corners v_i is sum(l_i v_i) (l_i >= 0, sum 1), so in the projection on the
+        # plane normal to the axis |p|^2 = sum(l_i |v_i|^2) - sum_{i<j}(l_i l_j |v_i - v_j|^2)
+        # >= min |v_i|^2 - L^2 / 3 with L its longest edge (sum l_i l_j <= 1/3)
+        corner = tris.corner[ids]
+        vseen[corner] = True
+        vids = np.flatnonzero(vseen)
+        vseen[vids] = False
+        slot[vids] = np.arange(vids.size)
+        v = (tris.points[vids][None] - shift[:, None]) @ rot  # (S, V, 3)
+        r2, z = v[..., 0] ** 2 + v[..., 1] ** 2, v[..., 2]
+        a, b, c = slot[corner].T  # np.minimum of three, not min(axis=2): 3x faster
+        step, tri = np.nonzero(
+            (np.minimum(np.minimum(r2[:, a], r2[:, b]), r2[:, c]) - tris.edge2[ids] / 3
+             < (r_out + eps) ** 2)
+            & (np.maximum(np.maximum(z[:, a], z[:, b]), z[:, c]) >= u_lo - eps)
+            & (np.minimum(np.minimum(z[:, a], z[:, b]), z[:, c]) <= u_hi + eps)
+        )  # fmt: skip
+        if not step.size:
+            continue
+        loc = (tris.tri[ids[tri]] - shift[step][:, None]) @ rot[step]  # (P, 3, 3)
+        zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)
+        d = _point_triangle_distance_2d(0.0, 0.0, loc[..., :2])
+        maybe = np.zeros(step.size, bool)
+        for kind, r in radii.items():
+            u0, u1 = slabs[kind]
+            hit = np.flatnonzero((d < r + MARGIN + eps) & (zhi >= u0 - eps) & (zlo <= u1 + eps))
+            if hit.size:
+                near_axis = _slab_axis_distance(loc[hit], u0 - eps, u1 + eps) < r + MARGIN + eps
+                maybe[hit[near_axis]] = True
+        for k in np.unique(step[maybe]):
+            kept = np.sort(ids[tri[maybe & (step == k)]])
+            out[at[k]][j] = _exact_hits(tris, kept, steps[at[k]][j], radii, slabs, r_out, u_hi)
     return out
+
+
+def _exact_hits(
+    tris: WormTriangles,
+    ids: np.ndarray,
+    mat: np.ndarray,
+    radii: dict,
+    slabs: dict,
+    r_out: float,
+    u_hi: float,
+) -> dict:
+    """Part kind -> the triangles ``ids`` (ascending) that meet that part's cylinder in the
+    frame of ``mat``, exactly (:func:`flag_rollers`' last test, for one roller at one step)."""
+    none = np.zeros((0, 3, 3))
+    hits = dict.fromkeys(radii, none)
+    u_lo = min(s[0] for s in slabs.values())
+    c = _into_frame(tris.centre[ids], mat)
+    reach = tris.spread[ids] + _SLACK
+    ids = ids[
+        (np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
+        & (c[:, 2] + reach >= u_lo)
+        & (c[:, 2] - reach <= u_hi)
+    ]
+    if not ids.size:
+        return hits
+    loc = tris.local(ids, mat)
+    zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)
+    sel = (zhi >= u_lo) & (zlo <= u_hi)
+    if not sel.any():
+        return hits
+    loc, zlo, zhi = loc[sel], zlo[sel], zhi[sel]
+    d = _point_triangle_distance_2d(0.0, 0.0, loc[..., :2])
+    for kind, r in radii.items():
+        u0, u1 = slabs[kind]
+        hit = np.nonzero((d < r + MARGIN) & (zhi >= u0) & (zlo <= u1))[0]
+        if hit.size:  # exact: only the part of the triangle inside the slab
+            hit = hit[_slab_axis_distance(loc[hit], u0, u1) < r + MARGIN]
+        hits[kind] = loc[hit]
+    return hits
 
 
 def flag_disk(

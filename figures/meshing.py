@@ -22,6 +22,9 @@ from ..geometry.tracks import pair_count_changes, roller_tracks, track_positions
 from .canvas import FLANK_STYLE, axis_label, new_figure, pair_colour
 
 
+_BREAK = np.full((1, 2), np.nan)  # between two lines drawn as one
+
+
 def plot_contact_lines(design: Design, analysis: MeshAnalysis, n_family: int = 41) -> Figure:
     """Contact lines on the developed roller (two developments) and on the worm.
 
@@ -43,15 +46,21 @@ def plot_contact_lines(design: Design, analysis: MeshAnalysis, n_family: int = 4
     zone = working_zone(design, n_phi2=n_family, n_u=81)
     family = "contact lines over the working zone"
     for flank in FLANKS:
+        # the family as one line per flank and axis, its lines apart at NaN: one artist, not
+        # 41, to draw and to keep the legend off (a fifth of the figure's time)
+        dev, eq21 = [], []
         for i, phi2 in enumerate(zone.phi2):
             act = zone.active[flank][i]
             if act.sum() < 2:
                 continue
             u = zone.u[act]
             th = np.mod(env.theta(u, phi2, flank), 2 * np.pi)
+            dev += [np.column_stack([th * design.R, u]), _BREAK]
+            eq21 += [np.column_stack([u * np.sin(th), u * np.cos(th)]), _BREAK]
+        if dev:
             style = dict(color="0.8", lw=0.6, ls=FLANK_STYLE[flank], label=family)
-            ax_dev.plot(th * design.R, u, **style)
-            ax_21.plot(u * np.sin(th), u * np.cos(th), **style)
+            ax_dev.plot(*np.concatenate(dev).T, **style)
+            ax_21.plot(*np.concatenate(eq21).T, **style)
             family = "_nolegend_"
     for line in analysis.lines:
         colour = pair_colour(line.pair, analysis.n_pairs)
