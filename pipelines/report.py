@@ -281,6 +281,7 @@ def _view(model, glb: bytes, disk) -> View:
         "Drag to orbit, scroll to zoom; the worm-angle slider (or Turn) turns the worm and "
         f"the wheel with it by the ratio 1 : {design.z2 / design.z1:g}; the section plane cuts "
         "across the roller axes at the given distance from the worm axis (default: the "
-        "worm's reference radius) and takes away what lies nearer the worm axis."
+        "worm's reference radius), takes away what lies nearer the worm axis and turns the "
+        "camera to face the cut (Reset view turns it back)."
     )
     return View(glb, settings, caption)

@@ -175,20 +175,35 @@ def test_the_slider_turns_the_worm(opened, shots):
     assert page.locator("#rw-angle-value").inner_text() == "0.0 deg"
 
 
-def test_the_section_cuts_the_mesh_zone(opened, shots):
+def test_the_section_faces_the_cut_and_shows_the_rollers_in_the_grooves(opened, shots):
+    """Switching the section on turns the camera to look along the plane's normal at the cut;
+    from there the uncut worm hides the rollers, the cut one shows them in its grooves; Home
+    and switching it off give the first picture back."""
     page, _ = opened
     whole = _canvas(page, shots / "section-off.png")
+    offset = float(page.locator("#rw-section-offset").input_value())
     page.locator("#rw-section").check()
     try:
         cut = _canvas(page, shots / "section-on.png")
         page.locator("#view").screenshot(path=str(shots / "report-section.png"))
+        # the same camera, the plane off: what the cut took away
+        page.evaluate(f"window.rollerworm.setSection(false, {offset})")
+        uncut = _canvas(page, shots / "section-facing-uncut.png")
+        page.evaluate(f"window.rollerworm.setSection(true, {offset})")
     finally:
         page.locator("#rw-section").uncheck()
-    worm_before = int(_kind_masks(whole)["worm"].sum())
-    worm_after = int(_kind_masks(cut)["worm"].sum())
-    print(f"worm pixels without / with the section: {worm_before} / {worm_after}")
-    assert worm_after < 0.8 * worm_before  # the worm nearer its axis than r1 is cut away
-    assert _kind_masks(cut)["roller"].sum() > 0  # the rollers beyond the plane stay
+        page.locator("#rw-home").click()
+    before, after = _kind_masks(uncut), _kind_masks(cut)
+    print(
+        f"facing the cut: worm pixels {before['worm'].sum()} -> {after['worm'].sum()}, "
+        f"roller pixels {before['roller'].sum()} -> {after['roller'].sum()}"
+    )
+    assert before["worm"].mean() > 0.05  # the camera looks at the worm, close up
+    assert after["worm"].sum() < 0.9 * before["worm"].sum()  # the part nearer its axis is gone
+    # where the uncut worm was, the rollers in its grooves appear
+    assert (after["roller"] & before["worm"]).sum() > 0.05 * before["worm"].sum()
+    assert (before["roller"] & before["worm"]).sum() == 0
+    np.testing.assert_allclose(_canvas(page, shots / "section-home.png"), whole, atol=2 / 255)
 
 
 def test_the_view_turns_smoothly(opened):

@@ -6,7 +6,8 @@
 //   worm_rate, wheel_rate: turn of the worm's / the wheel's parts about their own z axis per
 //     radian of worm angle (the worm turns by phi1, the wheel by hand * i21 * phi1);
 //   section: {normal: [x, y, z] in Sn, min, max, default} (mm along the normal), the plane
-//     that cuts the mesh zone: what lies behind it (n . p < offset) is clipped away;
+//     that cuts the mesh zone: what lies behind it (n . p < offset) is clipped away; switching
+//     the section on turns the camera to face the cut (Home turns it back);
 //   kinds: part kind -> label, in the order of the visibility checkboxes.
 // Nothing is fetched: the model is parsed from the page itself.
 import * as THREE from "three";
@@ -119,6 +120,21 @@ function start() {
     render();
   }
 
+  // the camera on the side the plane cuts away, looking along the normal at the worm's axis:
+  // the worm's section face-on, with the rollers standing in its grooves
+  function faceSection(offset) {
+    const world = root.matrixWorld;
+    const n = new THREE.Vector3(...view.section.normal);
+    const target = n.clone().multiplyScalar(offset).applyMatrix4(world);
+    const worm = new THREE.Box3();
+    for (const p of parts) if (p.kind === "worm") worm.expandByObject(p.node);
+    const radius = worm.getBoundingSphere(new THREE.Sphere()).radius;
+    const distance = (1.1 * radius) / Math.sin((camera.fov * Math.PI) / 360);
+    camera.position.copy(target).addScaledVector(n.transformDirection(world), -distance);
+    controls.target.copy(target);
+    controls.update();
+  }
+
   function frame() {
     const box = new THREE.Box3().setFromObject(root);
     const sphere = box.getBoundingSphere(new THREE.Sphere());
@@ -171,7 +187,10 @@ function start() {
       const section = document.getElementById("rw-section");
       const offset = document.getElementById("rw-section-offset");
       const cut = () => setSection(section.checked, Number(offset.value));
-      section.addEventListener("change", cut);
+      section.addEventListener("change", () => {
+        if (section.checked) faceSection(Number(offset.value)); // Home turns back
+        cut();
+      });
       offset.addEventListener("input", cut);
       document.getElementById("rw-home").addEventListener("click", () => {
         camera.position.copy(home.position);
@@ -201,7 +220,7 @@ function start() {
       window.addEventListener("resize", resize);
       setWormAngle(Number(angle.value));
       cut();
-      window.rollerworm = { setWormAngle, setSection, render, parts };
+      window.rollerworm = { setWormAngle, setSection, faceSection, render, parts };
       document.body.dataset.viewReady = "yes";
     },
     (error) => {
