@@ -82,3 +82,4 @@ class KeySource(StrEnum):
     RULE = "rule"  # left unset, derived by a design rule (geometry/rules.py)
     CATALOGUE = "catalogue roller"  # taken from the catalogue roller named by ``roller``
     UNSET = "unset"  # left unset, and no rule needs it (an optional feature)
+    UNUSED = "not used"  # a split worm's key in a single worm's design

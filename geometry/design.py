@@ -181,18 +181,25 @@ class KeyValue:
     meaning: str
 
 
+SPLIT_KEYS = frozenset({"split_gap", "flank_relief", "split_adjustment"})
+"""The keys only a split worm (``layout = "split"``) reads."""
+
+
 def key_values(design: Design) -> tuple[KeyValue, ...]:
     """Every key of the design file, in the file's order, with its resolved value and source.
 
     A key whose value equals its default is reported as ``default`` (a file that repeats the
-    default cannot be told apart from one that leaves it out).
+    default cannot be told apart from one that leaves it out); a split worm's key
+    (:data:`SPLIT_KEYS`) in a single worm's design as ``not used``.
     """
     rows = []
     for row in describe_parameters():
         name = row["key"]
         given = getattr(design.params, name)
         value: float | int | str | None = given if given is None else _plain(given)
-        if name == "roller_radius" and design.params.roller != NO_ROLLER:
+        if name in SPLIT_KEYS and design.layout != Layout.SPLIT:
+            source = KeySource.UNUSED
+        elif name == "roller_radius" and design.params.roller != NO_ROLLER:
             value, source = design.R, KeySource.CATALOGUE
         elif given is None and name in _RESOLVED:
             value, source = float(_RESOLVED[name](design)), KeySource.RULE

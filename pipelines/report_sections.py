@@ -95,18 +95,21 @@ def report_sections(
 
 
 def _design_section(design: Design) -> Section:
+    keys = key_values(design)
     rows = tuple(
         (k.key, _fmt(k.value, 6), k.unit, k.source.value, k.meaning)
-        for k in key_values(design)
-        if k.source != KeySource.UNSET
+        for k in keys
+        if k.source not in (KeySource.UNSET, KeySource.UNUSED)
     )
     given = sum(1 for r in rows if r[3] == KeySource.FILE.value)
+    unused = [k.key for k in keys if k.source == KeySource.UNUSED]
     return Section(
         "design",
         "Design",
         f"Every key of the design as rollerworm resolved it: {given} set by the design file, "
         "the others by their defaults or by the design rules (docs/design-rules.md) named in "
-        "the meaning column; lengths in mm.",
+        "the meaning column; lengths in mm."
+        + (f" A single worm does not use {', '.join(unused)}." if unused else ""),
         tables=(Table("design keys", ("key", "value", "unit", "set by", "meaning"), rows),),
     )
 

@@ -16,12 +16,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import SAMPLE
+from conftest import SAMPLE, SAMPLES
 
 from rollerworm.export.glb import glb_bytes, write_glb
 from rollerworm.export.mesh_part import MeshPart
 from rollerworm.geometry.choices import KeySource
-from rollerworm.geometry.design import key_values
+from rollerworm.geometry.design import SPLIT_KEYS, key_values
 from rollerworm.geometry.params import load_params
 from rollerworm.geometry.rules import resolve
 from rollerworm.report.page import Picture, Section, Table, Verdict, View, report_html
@@ -173,6 +173,14 @@ def test_the_design_table_says_what_set_each_value():
     assert rows["worm_tip_radius"].unit == "mm" and "r1 + R/2" in rows["worm_tip_radius"].meaning
     assert rows["hand"].value == "right"
     assert list(rows) == [f for f in params.__dataclass_fields__]
+
+
+def test_the_design_table_marks_a_split_worms_keys_unused_in_a_single_worm():
+    single = {k.key: k.source for k in key_values(resolve(load_params(SAMPLE)))}
+    split = {k.key: k.source for k in key_values(resolve(load_params(SAMPLES / "split.toml")))}
+    assert {k for k, s in single.items() if s == KeySource.UNUSED} == SPLIT_KEYS
+    assert split["split_gap"] == KeySource.RULE
+    assert KeySource.UNUSED not in split.values()
 
 
 def test_the_design_table_names_a_catalogue_roller():
