@@ -595,7 +595,7 @@ def _steps(
         for i, (k, (p1, mats, placed)) in enumerate(zip(ks, at)):
             flags: tuple[dict[int, dict[str, bool]], bool] | None = None
             exact = None
-            if hits is not None:
+            if hits is not None and tris is not None:
                 exact, f["n_clip"][k] = part_volumes(w.prisms, hits[i], mats, z2)
                 # rollers and pins have their volumes: only the disk may go to manifold3d
                 flags = (

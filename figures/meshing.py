@@ -21,7 +21,6 @@ from ..geometry.study import StudyResult
 from ..geometry.tracks import pair_count_changes, roller_tracks, track_positions, tracking_band
 from .canvas import FLANK_STYLE, axis_label, new_figure, pair_colour
 
-
 _BREAK = np.full((1, 2), np.nan)  # between two lines drawn as one
 
 
