@@ -21,14 +21,16 @@ ends of the worm section (``z_lo <= z1 <= z_hi``).
 
 The minimisation (:func:`min_turn`) is nested: for each ``u`` the minimum over ``q`` (projected
 Newton on finite differences, the constraints linearised into bounds on ``q``), then over ``u``
-a grid and golden-section refinement. For the nominal drive ``g = 0`` along the whole generating
-contact line ``q = p`` (eq. 22 is the envelope), which is the test of zero errors.
+a grid and Brent's method between the grid's best point's neighbours. For the nominal drive
+``g = 0`` along the whole generating contact line ``q = p`` (eq. 22 is the envelope), which is
+the test of zero errors: a line contact needs no refinement along ``u``.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -45,10 +47,12 @@ EDGE_TOL_MM = 1e-4  # a constraint within this of zero at the minimum: the conta
 _H = 1e-4  # rad: finite-difference step in q
 _MAX_STEP = 0.02  # rad: largest Newton step in q
 _NEWTON = 5  # projected Newton iterations in q
-_WARM_NEWTON = 3  # the same, started from a neighbour's q in the golden section
-_GRID = 13  # samples along u before the golden-section refinement
-_GOLDEN = 26  # golden-section iterations (bracket of two grid cells -> 1e-5 of it)
-_INV_PHI = (math.sqrt(5) - 1) / 2
+_WARM_NEWTON = 3  # the same, started from the best point's q in Brent's method
+_GRID = 13  # samples along u before the refinement by Brent's method
+_U_TOL = 2e-5  # Brent's tolerance in u, of the bracket (two grid cells): it ends within 4e-5
+_BRENT = 60  # Brent's iterations at most (10-20 on the samples: many minima sit on a boundary)
+_CGOLD = (3 - math.sqrt(5)) / 2  # the golden section's step, of the larger part
+_LINE_CONTACT = 1e-12  # rad: g spreads less over 3+ feasible grid points: a line contact
 
 Values = FloatArray | float
 """Flank parameters or angles: an array (broadcast against each other) or one number."""
@@ -197,6 +201,100 @@ def u_grid(design: Design, n: int = _GRID) -> FloatArray:
     return np.linspace(lo, hi, n)
 
 
+def _items(prob: TurnProblem, k: NDArray[np.intp]) -> TurnProblem:
+    """The problem of the rollers ``k`` of ``prob`` alone."""
+    return replace(
+        prob,
+        p=prob.p[k],
+        psi=prob.psi[k],
+        dR=None if prob.dR is None else np.asarray(prob.dR)[k],
+        start=None if prob.start is None else prob.start[k],
+    )
+
+
+Point = tuple[FloatArray, FloatArray]
+"""``(u, g)``: flank parameters (mm) and the minimum of ``g`` over ``q`` there (rad)."""
+
+
+def _brent(
+    prob: TurnProblem, lo: FloatArray, hi: FloatArray, best: Point, second: Point, third: Point
+) -> FloatArray:
+    """The ``u`` in ``[lo, hi]`` minimising ``min_q g`` for each roller of ``prob``, by
+    Brent's method (parabolic steps through the three best points, golden-section steps where
+    those fail; Brent, *Algorithms for Minimization without Derivatives*, 1973, ch. 5, in the
+    form of Press et al., *Numerical Recipes*, 3rd ed., section 10.3), to :data:`_U_TOL` of the
+    bracket.
+
+    Args:
+        prob: The rollers.
+        lo, hi: The bracket, mm.
+        best, second, third: The best point and the second and third best (the grid's).
+
+    Returns:
+        (n,) ``u`` of the best point found, mm.
+    """
+    a: Any = lo.copy()
+    b: Any = hi.copy()
+    x, fx = (np.array(z, dtype=float) for z in best)
+    w, fw = (np.array(z, dtype=float) for z in second)
+    v, fv = (np.array(z, dtype=float) for z in third)
+    qx: Any = np.array(prob.p, dtype=float)  # q at x: where the next point's Newton starts
+    d = b - a  # the steps before last: a parabolic step may be tried at once
+    e = b - a
+    tol1 = _U_TOL * (hi - lo) + 1e-12
+    live: Any = np.arange(len(a))
+    best_u = x.copy()
+    for _ in range(_BRENT):
+        xm = 0.5 * (a + b)
+        going = np.abs(x - xm) > 2 * tol1 - 0.5 * (b - a)
+        if not going.any():
+            break
+        # every array below: the rollers still going
+        i = np.flatnonzero(going)
+        live, a, b, x, w, v, fx, fw, fv, qx, d, e, tol1, xm = (
+            arr[i] for arr in (live, a, b, x, w, v, fx, fw, fv, qx, d, e, tol1, xm)
+        )
+        with np.errstate(invalid="ignore", divide="ignore"):
+            r = (x - w) * (fx - fv)
+            t = (x - v) * (fx - fw)
+            pp = (x - v) * t - (x - w) * r
+            qq = 2.0 * (t - r)
+            pp = np.where(qq > 0, -pp, pp)
+            qq = np.abs(qq)
+            parabolic = (
+                (np.abs(e) > tol1)
+                & (np.abs(pp) < np.abs(0.5 * qq * e))
+                & (pp > qq * (a - x))
+                & (pp < qq * (b - x))
+            )
+            step = np.where(parabolic, pp / np.where(qq > 0, qq, 1.0), 0.0)
+        trial = x + step
+        toward = np.where(xm >= x, tol1, -tol1)
+        step = np.where(parabolic & ((trial - a < 2 * tol1) | (b - trial < 2 * tol1)), toward, step)
+        golden = np.where(x >= xm, a - x, b - x)
+        e = np.where(parabolic, d, golden)
+        d = np.where(parabolic, step, _CGOLD * golden)
+        u = np.where(np.abs(d) >= tol1, x + d, x + np.where(d >= 0, tol1, -tol1))
+        sub = _items(prob, live)
+        qu, fu, _ = min_over_q(sub, u, sub.p, sub.psi, qx, _WARM_NEWTON)
+        better = fu <= fx
+        a = np.where(better, np.where(u >= x, x, a), np.where(u < x, u, a))
+        b = np.where(better, np.where(u >= x, b, x), np.where(u < x, b, u))
+        to_w = ~better & ((fu <= fw) | (w == x))
+        to_v = ~better & ~to_w & ((fu <= fv) | (v == x) | (v == w))
+        v, fv = (
+            np.where(better | to_w, w, np.where(to_v, u, v)),
+            np.where(better | to_w, fw, np.where(to_v, fu, fv)),
+        )
+        w, fw = (
+            np.where(better, x, np.where(to_w, u, w)),
+            np.where(better, fx, np.where(to_w, fu, fw)),
+        )
+        x, fx, qx = np.where(better, u, x), np.where(better, fu, fx), np.where(better, qu, qx)
+        best_u[live] = x
+    return best_u
+
+
 def min_turn(prob: TurnProblem) -> Turn:
     """First contact of every roller of ``prob`` with its flank (see the module docstring)."""
     p, psi = prob.p, prob.psi
@@ -212,30 +310,26 @@ def min_turn(prob: TurnProblem) -> Turn:
     )
     lo = grid[np.maximum(best - 1, 0)]
     hi = grid[np.minimum(best + 1, len(grid) - 1)]
-    # golden section on [lo, hi], the grid minimum inside
-    x1 = hi - _INV_PHI * (hi - lo)
-    x2 = lo + _INV_PHI * (hi - lo)
-    q1, f1, _ = min_over_q(prob, x1, p, psi)
-    q2, f2, _ = min_over_q(prob, x2, p, psi)
-    for _ in range(_GOLDEN):
-        left = f1 <= f2  # minimum in [lo, x2]
-        hi = np.where(left, x2, hi)
-        lo = np.where(left, lo, x1)
-        x_new = np.where(left, hi - _INV_PHI * (hi - lo), lo + _INV_PHI * (hi - lo))
-        # the new point lies between the bracket's two inner points: start q from the nearer
-        near = np.where(left, q1, q2)
-        q_new, f_new, _ = min_over_q(prob, x_new, p, psi, near, _WARM_NEWTON)
-        x2, f2, q2, x1, f1, q1 = (
-            np.where(left, x1, x_new),
-            np.where(left, f1, f_new),
-            np.where(left, q1, q_new),
-            np.where(left, x_new, x2),
-            np.where(left, f_new, f2),
-            np.where(left, q_new, q2),
-        )
-    u = np.where(f1 <= f2, x1, x2)
-    # the grid point itself may be best (a flat line or a minimum at a domain end)
+    # a line contact (the nominal drive): every u on it is as good as the grid's best
     g_best = g_grid[best, np.arange(n)]
+    line = (finite.sum(0) >= 3) & (spread <= _LINE_CONTACT)
+    refine = np.isfinite(g_best) & ~line
+    u = grid[best].astype(float)
+    if refine.any():
+        k = np.flatnonzero(refine)
+        # the grid's best and its two neighbours start Brent's method on [lo, hi]
+        left, right = np.maximum(best[k] - 1, 0), np.minimum(best[k] + 1, len(grid) - 1)
+        f_left, f_right = g_grid[left, k], g_grid[right, k]
+        near_left = f_left <= f_right
+        u[k] = _brent(
+            _items(prob, k),
+            lo[k],
+            hi[k],
+            (grid[best[k]], g_best[k]),
+            (np.where(near_left, grid[left], grid[right]), np.minimum(f_left, f_right)),
+            (np.where(near_left, grid[right], grid[left]), np.maximum(f_left, f_right)),
+        )
+    # the grid point itself may be best (a flat line or a minimum at a domain end)
     q, g, c = min_over_q(prob, u, p, psi)
     use_grid = ~(g <= g_best)
     if use_grid.any():
