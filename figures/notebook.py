@@ -27,7 +27,8 @@ THUMBNAIL_DPI = 64  # 4.5 x 3 inches: 288 x 192 pixels
 
 def design_thumbnail(design: Design):
     """The drive seen along the wheel axis: the disk, the rollers on their circle of radius a
-    through the worm axis, and the worm (its tip outline) across them; mm."""
+    through the worm axis, and the worm (its tip outline, see-through: the rollers in mesh
+    show in it) across them; mm."""
     from matplotlib.patches import Circle, Rectangle
 
     fig = new_figure(4.5, 3.0)
@@ -41,7 +42,7 @@ def design_thumbnail(design: Design):
     half = design.worm_length / 2
     ax.add_patch(
         Rectangle((-design.tip_radius, -half), 2 * design.tip_radius, 2 * half,
-                  color=COLOURS["worm"], ec="k", lw=0.6, zorder=3)
+                  fc=(*COLOURS["worm"], 0.55), ec="k", lw=0.6, zorder=3)
     )  # fmt: skip
     ax.set_aspect("equal")
     ax.set_xlim(-design.tip_radius - R, 2 * a + 2 * R)
