@@ -28,7 +28,11 @@ mm; the disk by slab overlap, not clipping) and only ever flags too many. When
 ``u_max <= r_max`` the third point fails and every part whose box meets the worm is flagged
 (the boolean-only method). Broad phase: the triangles that can reach the wheel at all (some
 vertex at worm radius ``>= u_min - tol``) are bucketed once on a grid of worm axial position and
-polar angle; a part's query covers the grid cells of its bounding box, cut at ``u = r_max``.
+polar angle; a roller's query covers the grid cells of its bounding boxes (cut at
+``u = r_max``) over a block of neighbouring steps (:func:`flag_rollers`), and a bound from the
+triangles' corners (a triangle's points lie at least ``sqrt(min |v_i|^2 - L^2 / 3)`` from an
+axis at distances ``|v_i|`` from its corners, ``L`` its longest edge) drops, at every step of
+the block at once, the triangles too far from the roller's axis for the exact test.
 """
 
 from __future__ import annotations
