@@ -44,7 +44,6 @@ from dataclasses import dataclass
 import numpy as np
 
 MARGIN = 1e-6  # mm added to every radius: round-off of the transforms, never fewer booleans
-_SLACK = 1e-9  # mm: the centroid ball's bound rejects nothing that round-off could let through
 # mm added to every bound of flag_rollers' batched tests: their transforms round off
 # differently from the exact per-step test's, and they must keep all that it keeps
 _BATCH_SLACK = 1e-9
@@ -125,9 +124,6 @@ class WormTriangles:
 
     Attributes:
         tri: (n, 3, 3) vertex coordinates, worm frame, mm.
-        centre: (n, 3) centroids, mm.
-        spread: (n,) largest distance from a centroid to its triangle's vertices, mm: the
-            triangle lies in that ball about its centroid.
         r_max: Largest worm radius of the mesh, mm.
         z0, dz, nz: Grid origin, cell size and cell count along the worm axis, mm.
         npsi: Cells over the polar angle ``[0, 2 pi)``.
@@ -138,8 +134,6 @@ class WormTriangles:
     """
 
     tri: np.ndarray
-    centre: np.ndarray
-    spread: np.ndarray
     r_max: float
     z0: float
     dz: float
@@ -192,12 +186,9 @@ class WormTriangles:
         order = np.argsort(cells, kind="stable")
         start = np.searchsorted(cells[order], np.arange(nz * npsi + 1))
         r_max = float(r_all.max()) if len(r_all) else 0.0
-        centre = tri.mean(axis=1)
-        spread = np.linalg.norm(tri - centre[:, None, :], axis=2).max(axis=1)
         edge2 = ((tri - tri[:, _NEXT]) ** 2).sum(axis=2).max(axis=1)
         return cls(
-            tri, centre, spread, r_max, z0, float(dz), nz, npsi, start, owner[order], points,
-            corner, edge2,
+            tri, r_max, z0, float(dz), nz, npsi, start, owner[order], points, corner, edge2,
         )  # fmt: skip
 
     def near_box(self, box: np.ndarray) -> np.ndarray:
@@ -324,7 +315,7 @@ def flag_rollers(
                 maybe[hit[near_axis]] = True
         for k in np.unique(step[maybe]):
             kept = np.sort(ids[tri[maybe & (step == k)]])
-            out[at[k]][j] = _exact_hits(tris, kept, steps[at[k]][j], radii, slabs, r_out, u_hi)
+            out[at[k]][j] = _exact_hits(tris, kept, steps[at[k]][j], radii, slabs, u_hi)
     return out
 
 
@@ -334,7 +325,6 @@ def _exact_hits(
     mat: np.ndarray,
     radii: dict,
     slabs: dict,
-    r_out: float,
     u_hi: float,
 ) -> dict:
     """Part kind -> the triangles ``ids`` (ascending) that meet that part's cylinder in the
@@ -342,15 +332,6 @@ def _exact_hits(
     none = np.zeros((0, 3, 3))
     hits = dict.fromkeys(radii, none)
     u_lo = min(s[0] for s in slabs.values())
-    c = _into_frame(tris.centre[ids], mat)
-    reach = tris.spread[ids] + _SLACK
-    ids = ids[
-        (np.hypot(c[:, 0], c[:, 1]) - reach < r_out)
-        & (c[:, 2] + reach >= u_lo)
-        & (c[:, 2] - reach <= u_hi)
-    ]
-    if not ids.size:
-        return hits
     loc = tris.local(ids, mat)
     zlo, zhi = loc[..., 2].min(1), loc[..., 2].max(1)
     sel = (zhi >= u_lo) & (zlo <= u_hi)

@@ -55,13 +55,12 @@ def test_the_blocks_find_the_triangles_the_exact_test_finds_on_every_triangle(se
     steps = _steps(np.random.default_rng(seed), 12)
     batched = flag_rollers(tris, steps, RADII, SLABS)
     every = np.arange(len(tris.tri))
-    r_out = max(RADII.values()) + MARGIN
     u_hi = min(max(s[1] for s in SLABS.values()), tris.r_max + MARGIN)
     found = 0
     for k, mats in enumerate(steps):
         assert set(batched[k]) == set(mats)
         for j, mat in mats.items():
-            ref = _exact_hits(tris, every, mat, RADII, SLABS, r_out, u_hi)
+            ref = _exact_hits(tris, every, mat, RADII, SLABS, u_hi)
             for kind in RADII:
                 got = batched[k][j][kind]
                 assert got.shape == ref[kind].shape, (k, j, kind)
