@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from OCP.Approx import Approx_IsoParametric
 from OCP.BRep import BRep_Builder, BRep_Tool
+from OCP.BRepAdaptor import BRepAdaptor_Surface
 from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
 from OCP.BRepBuilderAPI import (
     BRepBuilderAPI_MakeEdge,
@@ -29,6 +30,7 @@ from OCP.BRepPrimAPI import (
     BRepPrimAPI_MakeRevol,
 )
 from OCP.GC import GC_MakeArcOfCircle
+from OCP.GeomAbs import GeomAbs_Plane
 from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
 from OCP.gp import gp_Ax1, gp_Ax2, gp_Dir, gp_Pnt, gp_Trsf, gp_Vec
 from OCP.GProp import GProp_GProps
@@ -36,12 +38,13 @@ from OCP.TColgp import TColgp_Array2OfPnt
 from OCP.TopAbs import (
     TopAbs_EDGE,
     TopAbs_FACE,
+    TopAbs_REVERSED,
     TopAbs_SHELL,
     TopAbs_SOLID,
     TopAbs_VERTEX,
 )
 from OCP.TopExp import TopExp_Explorer
-from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shape
+from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shape, TopoDS_Shell
 from OCP.TopTools import TopTools_ListOfShape
 
 from ..geometry.errors import InternalError
@@ -82,8 +85,18 @@ def ruled_grid(lower: np.ndarray, upper: np.ndarray, n: int = 5) -> np.ndarray:
     return (1 - s) * lower[None] + s * upper[None]
 
 
-def sew_solid(faces, tol: float = SEW_TOLERANCE, what: str = "the groove"):
+def sew_solid(faces, tol: float = SEW_TOLERANCE, what: str = "the groove", top_z=None):
     """Sew faces into one closed shell and make an outward-oriented solid of it.
+
+    Args:
+        faces: The faces.
+        tol: Sewing tolerance, mm.
+        what: The shell in words, for the error message.
+        top_z: The solid's top end plane ``z`` (mm), if it has one: then the shell is turned
+            outward by its face there, which must face ``+z`` (:func:`faces_up`). Otherwise
+            OCCT's ``OrientClosedSolid`` decides, by classifying a point at infinity with a
+            ray, and it can count wrong: a sewn worm section of the random run (a = 106.803,
+            Z1 = 1, Z2 = 56, R = 2.562) came out inside out (volume -612,119 mm^3).
 
     Raises:
         InternalError: The faces leave free edges or do not form exactly one shell.
@@ -100,9 +113,41 @@ def sew_solid(faces, tol: float = SEW_TOLERANCE, what: str = "the groove"):
     shells = subshapes(sew.SewedShape(), TopAbs_SHELL)
     if len(shells) != 1:
         raise InternalError(f"sewing {what} gave {len(shells)} shells, expected 1")
-    solid = BRepBuilderAPI_MakeSolid(TopoDS.Shell_s(shells[0])).Solid()
-    BRepLib.OrientClosedSolid_s(solid)
-    return solid
+    shell = TopoDS.Shell_s(shells[0])
+    if top_z is None:
+        solid = BRepBuilderAPI_MakeSolid(shell).Solid()
+        BRepLib.OrientClosedSolid_s(solid)
+        return solid
+    if not faces_up(shell, top_z):
+        turned = TopoDS_Shell()
+        builder = BRep_Builder()
+        builder.MakeShell(turned)
+        for face in subshapes(shell, TopAbs_FACE):
+            builder.Add(turned, face.Reversed())
+        turned.Closed(True)
+        shell = turned
+    return BRepBuilderAPI_MakeSolid(shell).Solid()
+
+
+def faces_up(shape, z: float, tol: float = 1e-6) -> bool:
+    """Whether the shape's planar face on ``z = z`` (mm) faces ``+z``, its orientation counted.
+
+    Raises:
+        InternalError: No planar face of the shape lies on that plane.
+    """
+    explorer = TopExp_Explorer(shape, TopAbs_FACE)
+    while explorer.More():
+        face = TopoDS.Face_s(explorer.Current())
+        adaptor = BRepAdaptor_Surface(face)
+        if adaptor.GetType() == GeomAbs_Plane:
+            plane = adaptor.Plane()
+            # the surface's normal dS/du x dS/dv: the axis, or against it when the plane's
+            # frame is left-handed (as on the bottom of OCCT's primitive cylinder)
+            nz = plane.XAxis().Direction().Crossed(plane.YAxis().Direction()).Z()
+            if abs(abs(nz) - 1.0) < 1e-9 and abs(plane.Location().Z() - z) <= tol:
+                return (nz > 0) != (face.Orientation() == TopAbs_REVERSED)
+        explorer.Next()
+    raise InternalError(f"no face of the shape lies on the plane z = {z:g} mm")
 
 
 def revolved(profile_rz) -> TopoDS_Shape:

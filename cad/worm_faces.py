@@ -240,6 +240,14 @@ def section_solid(faces: list, m: Meridian, starts: int):
                         runs[run.label].append(ar.TrimCurve(run.xyz @ rot.T, run.par, n @ rot.T))
                 out.append(trimmed_face(surface, split))
     hole = min(r for r, _ in m.vertices)
-    for i in range(len(m)):
-        out += [blank.face(i, piece, hole) for piece in ar.pieces_of(m, i, runs[i])]
-    return sf.sew_solid(out, what="the worm section")
+    top = max(z for _, z in m.vertices)
+    # the top end plane's faces first: OCCT's classifier of the point at infinity (in
+    # OrientClosedSolid, and in ShapeFix when a STEP file is read) casts its ray from the
+    # first face, and from the top plane it leaves the worm without meeting another face
+    first = [i for i in range(len(m)) if m.kind(i) is FaceKind.PLANE and m.edge(i)[0][1] == top]
+    land = [
+        blank.face(i, piece, hole)
+        for i in first + [i for i in range(len(m)) if i not in first]
+        for piece in ar.pieces_of(m, i, runs[i])
+    ]
+    return sf.sew_solid(land + out, what="the worm section", top_z=top)

@@ -40,9 +40,14 @@ TOP_ABOVE_TIP = 0.05  # x R: groove top above the tip radius
 ANGLE_MARGIN = math.radians(0.5)  # groove continued beyond the last touching wheel angle
 BAND_ANGLE = math.pi  # largest phi1 span of one face: half a worm turn
 N_U, N_PHI = 15, 25  # grid rows along u, grid columns per band (fit < 1 um, see tests)
+FIT_TOLERANCE = 1e-4  # mm: a band's columns are doubled until its estimated fit error is below
+# at most once: four times the intervals made a trim curve of that random design fail to
+# converge (fit_error), and twice brought its flank from 1.85 to 0.09 um off eq. (22)
+MAX_DOUBLINGS = 1
 N_S = 5  # grid rows across the ruled top face
 N_B = 33  # grid rows across the bottom profile (flank A to flank B)
 ROUND = 0.2  # x R: arc length over which the profile's kinks are rounded
+FLOOR_WIDTH = 0.01  # x R: width of the smooth maximum that raises the floor over a limit line
 NECK_BELOW_BOTTOM = 0.1  # x R: the split worm's neck radius below the groove bottom
 
 
@@ -110,10 +115,13 @@ def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
         DesignError: The floor leaves no groove depth (``roller_u_min`` too high).
     """
     R = design.R
-    floor = np.full(phi2.shape, design.u_min - END_MARGIN * R)
+    base = design.u_min - END_MARGIN * R
+    floor = np.full(phi2.shape, base)
+    # a limit line more than 40 widths below the floor moves it by e^-40 of a width: nothing
+    u_from = base - FOLD_MARGIN * R - 40 * FLOOR_WIDTH * R
     for flank in FLANKS:
-        lim = np.nan_to_num(limit_line(design, phi2, flank, n_u=801), nan=0.0)
-        floor = _smooth_max(floor, lim + FOLD_MARGIN * R, 0.01 * R)
+        lim = np.nan_to_num(limit_line(design, phi2, flank, n_u=801, u_from=u_from), nan=0.0)
+        floor = _smooth_max(floor, lim + FOLD_MARGIN * R, FLOOR_WIDTH * R)
     top = design.tip_radius + TOP_ABOVE_TIP * R
     if np.any(floor >= top - 0.1 * R):
         raise DesignError(
@@ -123,6 +131,96 @@ def u_rows(design: Design, phi2: np.ndarray) -> np.ndarray:
         )
     t = np.linspace(0.0, 1.0, N_U)[:, None]
     return floor[None] + t * (top - floor)[None]
+
+
+def _flank_grid(
+    env: Any, u: FloatArray, phi1: FloatArray, flank: str, offsets: Mapping[str, float]
+) -> FloatArray:
+    """Flank points (N_U, m, 3) at rows ``u`` (N_U, m) and columns ``phi1`` (m,), offset."""
+    pts = env.flank_points(u, phi1[None, :], flank)
+    if offsets.get(flank, 0.0):
+        pts = pts + offsets[flank] * env.flank_normals(u, phi1[None, :], flank)
+    return pts
+
+
+def midpoint_cubic(p: FloatArray) -> FloatArray:
+    """The cubic through the four nearest of evenly spaced points, at each interval's middle.
+
+    Args:
+        p: (..., m, k) values at m >= 4 evenly spaced parameters (axis -2).
+
+    Returns:
+        (..., m - 1, k): Lagrange's weights (-1, 9, 9, -1) / 16 inside, (5, 15, -5, 1) / 16
+        at both ends; exact for a cubic polynomial of the parameter.
+    """
+    out = np.empty(p.shape[:-2] + (p.shape[-2] - 1, p.shape[-1]))
+    out[..., 1:-1, :] = 9 * (p[..., 1:-2, :] + p[..., 2:-1, :]) - p[..., :-3, :] - p[..., 3:, :]
+    out[..., 0, :] = 5 * p[..., 0, :] + 15 * p[..., 1, :] - 5 * p[..., 2, :] + p[..., 3, :]
+    out[..., -1, :] = 5 * p[..., -1, :] + 15 * p[..., -2, :] - 5 * p[..., -3, :] + p[..., -4, :]
+    return out / 16
+
+
+def fit_error(
+    design: Design, offsets: Mapping[str, float], phi1: FloatArray, u: FloatArray
+) -> float:
+    """Estimated error of the flank faces' fit between a band's columns, mm.
+
+    The faces interpolate the grid with uniform parameters (``cad/surfaces.bspline_face``),
+    so between two columns they follow, to fourth order, the cubic through the four nearest
+    columns of each row (one-sided at the band's ends). That cubic at each interval's middle
+    is compared with eq. (22) at the row's own ``u`` there, along the flank normal. Where the
+    groove floor rises over the limit line (:func:`u_rows`) the rows bend sharply between two
+    columns: a random design (a = 144.973, Z1 = 2, Z2 = 19, R = 8.944, k1 = 0.1415, left)
+    had its flank 1.85 um off eq. (22) there with 25 columns, and an estimate of 3.1 um.
+
+    Args:
+        design: The drive.
+        offsets: Flank -> normal offset, mm.
+        phi1: (2m - 1,) worm angles, rad: the band's m >= 4 evenly spaced columns (even
+            indices) and the middles of their intervals (odd indices).
+        u: (N_U, 2m - 1) the rows there (:func:`u_rows`), mm.
+
+    Returns:
+        The largest estimated distance over both flanks and every row, mm.
+    """
+    env = design.envelope
+    worst = 0.0
+    for flank in FLANKS:
+        pts = _flank_grid(env, u, phi1, flank, offsets)
+        exact = pts[:, 1::2]
+        cubic = midpoint_cubic(pts[:, ::2])
+        normal = env.flank_normals(u[:, 1::2], phi1[None, 1::2], flank)
+        error = np.abs(np.einsum("ijk,ijk->ij", cubic - exact, normal))
+        if np.isfinite(error).any():
+            worst = max(worst, float(np.nanmax(error)))
+    return worst
+
+
+def band_columns(
+    design: Design, offsets: Mapping[str, float], lo: float, hi: float, columns: int
+) -> tuple[FloatArray, FloatArray]:
+    """One band's columns from ``lo`` to ``hi`` (worm angles, rad) and their rows.
+
+    ``columns`` evenly spaced columns, their intervals halved (at most ``MAX_DOUBLINGS``
+    times) until :func:`fit_error` is within ``FIT_TOLERANCE``; each halving makes the
+    middles already evaluated columns. The band's end columns, shared with its neighbours,
+    stay where they are.
+
+    Returns:
+        The columns (m,), rad, and the rows there, (N_U, m) roller coordinates ``u``, mm.
+    """
+    i21 = design.envelope.i21
+    phi = np.linspace(lo, hi, 2 * columns - 1)
+    u = u_rows(design, i21 * phi)
+    for _ in range(MAX_DOUBLINGS):
+        if fit_error(design, offsets, phi, u) <= FIT_TOLERANCE:
+            break
+        finer = np.linspace(lo, hi, 2 * len(phi) - 1)
+        rows = np.empty((N_U, len(finer)))
+        rows[:, ::2] = u
+        rows[:, 1::2] = u_rows(design, i21 * finer[1::2])
+        phi, u = finer, rows
+    return phi[::2], u[:, ::2]
 
 
 def sample_groove(
@@ -140,7 +238,8 @@ def sample_groove(
         z_range: Axial extent of the worm section, mm.
         margin: Wheel angle (rad) by which the groove continues beyond the last roller
             position that touches the section; the groove there lies outside the blank.
-        columns: Grid columns per band.
+        columns: Grid columns per band, at least 4; more where the fit needs them
+            (:func:`band_columns`).
 
     Returns:
         The banded grids; neighbouring bands share their boundary column exactly.
@@ -150,32 +249,32 @@ def sample_groove(
     lo, hi = p2_lo / env.i21, p2_hi / env.i21
     n_bands = max(1, math.ceil((hi - lo) / BAND_ANGLE - 1e-9))
     edges = np.linspace(lo, hi, n_bands + 1)
-    cols = [np.linspace(edges[k], edges[k + 1], columns) for k in range(n_bands)]
+    sampled = [
+        band_columns(design, offsets, edges[k], edges[k + 1], columns) for k in range(n_bands)
+    ]
+    cols = [phi1 for phi1, _ in sampled]
     # the bottom profiles of all columns in one call: their row alignment is groove-wide,
     # so the columns that neighbouring bands share come out identical
     phi_all = np.concatenate([cols[0]] + [c[1:] for c in cols[1:]])
-    rows = u_rows(design, env.i21 * phi_all)  # column by column: once for every band
+    rows = np.concatenate([sampled[0][1]] + [u[:, 1:] for _, u in sampled[1:]], axis=1)
     bottom_all, aligned = bottom_profiles(
         env, rows[0], env.i21 * phi_all, N_B, offsets, ROUND * design.R, with_alignment=True
     )
     bottom_all = env.to_worm(bottom_all, phi_all[None, :], env.i21 * phi_all[None, :])
     phis: list[FloatArray] = []
     bands: list[dict[str, Any]] = []
-    for k, phi1 in enumerate(cols):
-        j0 = k * (columns - 1)
-        u = rows[:, j0 : j0 + columns]
-        grids: dict[str, Any] = {}
-        for flank in FLANKS:
-            pts = env.flank_points(u, phi1[None, :], flank)
-            if offsets.get(flank, 0.0):
-                pts = pts + offsets[flank] * env.flank_normals(u, phi1[None, :], flank)
-            grids[flank] = pts
-        bottom = bottom_all[:, j0 : j0 + columns].copy()
+    j0 = 0
+    for phi1 in cols:
+        m = len(phi1)
+        u = rows[:, j0 : j0 + m]
+        grids: dict[str, Any] = {f: _flank_grid(env, u, phi1, f, offsets) for f in FLANKS}
+        bottom = bottom_all[:, j0 : j0 + m].copy()
         bottom[0], bottom[-1] = grids["A"][0], grids["B"][0]  # the shared edges, exactly
         grids["bottom"] = bottom
         grids["bottom_rows"] = piece_rows(N_B) if aligned else [0, N_B - 1]
         phis.append(phi1)
         bands.append(grids)
+        j0 += m - 1
     return Groove(tuple(phis), tuple(bands), dict(offsets))
 
 

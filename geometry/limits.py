@@ -73,7 +73,9 @@ def signed_regularity(design: Design, u: Floats, phi1: Floats, flank: str) -> Fl
     return s * np.sign(ref)
 
 
-def limit_line(design: Design, phi2: Floats, flank: str, n_u: int = 2001) -> FloatArray:
+def limit_line(
+    design: Design, phi2: Floats, flank: str, n_u: int = 2001, u_from: float = 0.0
+) -> FloatArray:
     """First-kind limit line: the highest ``u`` (mm) at which the flank is singular, per ``phi2``.
 
     Args:
@@ -81,12 +83,16 @@ def limit_line(design: Design, phi2: Floats, flank: str, n_u: int = 2001) -> Flo
         phi2: Wheel angles (rad), shape (m,).
         flank: ``"A"`` or ``"B"``.
         n_u: Samples on ``0 < u <= u_max`` used to bracket the sign change, refined linearly.
+        u_from: Only a limit line above this ``u`` (mm) is wanted: the samples below it (but
+            the one just below) are skipped, the others are the same, and so is the result.
 
     Returns:
-        Array (m,) of ``u`` values; NaN where the flank is regular for all ``0 < u <= u_max``.
+        Array (m,) of ``u`` values; NaN where the flank is regular for all ``u_from < u <=
+        u_max``.
     """
     phi2 = np.atleast_1d(np.asarray(phi2, dtype=float))
     u = np.linspace(1e-3, design.u_max, n_u)
+    u = u[max(0, int(np.searchsorted(u, u_from)) - 1) :]
     s = signed_regularity(design, u[None, :], phi2[:, None] / design.i21, flank)
     out = np.full(phi2.shape, np.nan)
     for i, row in enumerate(s):
