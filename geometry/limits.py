@@ -6,9 +6,10 @@
 * Thread land: on the tip cylinder, the axial distance between a groove pass and the next
   one (next start, or the next turn for Z1 = 1) at the same angular position.
 * Thread cut-through: below the tip a flank point must also stay outside the roller of every
-  other pass (the other starts, and the same start one roller pitch or more away). Near the
-  worm ends the roller axis passes ``a (1 - cos phi2)`` beside the worm axis, so a large
-  roller can cut the neighbouring pass's flank there although the tip land is wide.
+  other pass (the other starts, and the same start one roller pitch or more away), by a wall
+  of ``CUT_WALL R``. Near the worm ends the roller axis passes ``a (1 - cos phi2)`` beside
+  the worm axis, so a large roller can cut the neighbouring pass's flank there although the
+  tip land is wide.
 * Length rule: the worm may extend axially up to the first point where either limit is
   violated in the working zone, and no further than the rollers reach.
 """
@@ -331,16 +332,50 @@ def _roller_end_undercut(design: Design, n_phi2: int = 241) -> list[Violation]:
     return found
 
 
-def _thread_cut_through(
-    design: Design, zone: WorkingZone, n_phi2: int = 721, step: int = 4
-) -> list[Violation]:
+def _smallest(d: FloatArray) -> FloatArray:
+    """Per row of ``d`` (n, m), samples of a smooth function at evenly spaced instants (inf
+    where it is not defined): its least value, the parabola through the least sample and its
+    two neighbours where both are defined (exact for a quadratic), else the least sample."""
+    k = np.argmin(d, axis=1)
+    rows = np.arange(len(d))
+    d0 = d[rows, k]
+    lo, hi = np.maximum(k - 1, 0), np.minimum(k + 1, d.shape[1] - 1)
+    dm, dp = d[rows, lo], d[rows, hi]
+    with np.errstate(invalid="ignore", divide="ignore"):  # inf - inf where undefined
+        curv = dp - 2 * d0 + dm
+        ok = (k > 0) & (k < d.shape[1] - 1) & np.isfinite(dm) & np.isfinite(dp) & (curv > 0)
+        vertex = d0 - (dp - dm) ** 2 / (8 * curv)
+    return np.where(ok, np.minimum(d0, vertex), d0)
+
+
+CUT_ROWS_BELOW = 4  # flank rows sampled between the lengthened roller's end and u_min
+CUT_STRIDE = 4  # the coarse pass of the cut-through test takes every 4th point each way
+# x R: the wall the cut-through test keeps between neighbouring grooves below the tip. The
+# test samples roller positions and flank points, and where two grooves graze it finds their
+# meeting late: on the random run's three-start worm (a = 179.89, Z2 = 21, R = 16.016) a test
+# 4 x denser each way found it 0.9 mm nearer the middle. With this wall that worm ends 0.7 mm
+# inside that point, and the seven such designs of the run are sewn from their faces
+CUT_WALL = 0.002
+
+
+def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721) -> list[Violation]:
     """Flank points inside the blank that the roller of another pass reaches.
 
-    Every roller position the wheel passes through (``|phi2| <= reach``, each worm start) is
-    tried against every ``step``-th zone point inside the tip cylinder, except the generating
-    roller's own pass within half a roller pitch of the point's wheel angle (the envelope
-    touches it there). The roller is taken as cut by the CAD groove, lengthened by
-    ``END_MARGIN R`` below ``u_min``; the split layout's relief thins the thread further.
+    Every roller position the wheel passes through (``|phi2| <= reach``, ``n_phi2`` of them,
+    each worm start) is tried against the flank points inside the tip cylinder, except the
+    generating roller's own pass within half a roller pitch of the point's wheel angle (the
+    envelope touches it there). The roller is taken as cut by the CAD groove, lengthened by
+    ``END_MARGIN R`` below ``u_min``, and so is the flank: its points run from that end to
+    ``u_max`` at the zone's wheel angles. The split layout's relief thins the thread further.
+
+    A coarse pass takes every ``CUT_STRIDE``-th point each way and finds the cut nearest the
+    worm's middle at ``|z| = z_c``; every point of the grid with ``z_c - band <= |z| <= z_c`` is
+    then tested, the band widened until the cut nearest the middle lies inside it. ``band``
+    starts at twice the axial travel of the roller over one coarse row. The coarse pass
+    alone, as until the 1,000-design run, found the cut 0.5-0.8 mm too far out on two- and
+    three-start worms with large rollers (a = 65.43, Z1 = 2, Z2 = 34, R = 4.899: at 12.894
+    mm, the whole grid at 12.117 mm), so their default worm ended where the neighbouring
+    grooves cross and could not be sewn.
 
     Returns:
         A :class:`Violation` (kind ``"land"``) per cut point.
@@ -352,37 +387,73 @@ def _thread_cut_through(
     axis = env.vector_to_worm(np.broadcast_to([0.0, 0.0, 1.0], (n_phi2, 3)), phi2 / env.i21, phi2)
     u_lo = design.u_min - END_MARGIN * R
     relief = design.params.flank_relief if design.layout == Layout.SPLIT else 0.0
+    wall = relief + CUT_WALL * R
     own = np.pi / design.z2
-    found = []
-    for flank in FLANKS:
-        pts = zone.points[flank][::step, ::step]
-        own_phi2 = zone.phi2[::step]
-        gap = np.full(pts.shape[:2], np.inf)
+    spacing = (zone.u[-1] - zone.u[0]) / max(1, len(zone.u) - 1)
+    below = u_lo + (design.u_min - u_lo) * np.arange(CUT_ROWS_BELOW) / CUT_ROWS_BELOW
+    u = np.concatenate([below, zone.u]) if design.u_min - u_lo > 0.1 * spacing else zone.u
+    pp, uu = np.meshgrid(zone.phi2, u, indexing="ij")
+
+    def gaps(pts: FloatArray, at_phi2: FloatArray) -> FloatArray:
+        """Distance (mm) of each point (n, 3) from the nearest other roller, less R."""
+        gap = np.full(len(pts), np.inf)
         for k in range(design.z1):
             q = turned_about_axis(pts, -2 * np.pi * k / design.z1)  # into start k's frame
-            for i in range(len(q)):  # one row of points against every roller position
-                r = q[i][:, None, :] - origin[None]
+            for lo in range(0, len(q), 256):
+                r = q[lo : lo + 256, None, :] - origin[None]
                 t = np.einsum("npi,pi->np", r, axis)
                 radial = np.linalg.norm(r - t[..., None] * axis[None], axis=-1)
                 reach_it = (t >= u_lo) & (t <= design.u_max)
                 if k == 0:
-                    reach_it &= np.abs(phi2 - own_phi2[i])[None, :] > own
-                gap[i] = np.minimum(gap[i], np.where(reach_it, radial - R, np.inf).min(1))
-        inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
-        for i, j in np.argwhere(inside & (gap < relief)):
-            z = float(pts[i, j, 2])
-            found.append(
-                Violation(
-                    abs(z),
-                    f"the roller of the neighbouring pass cuts flank "
-                    f"{flank} at z1 = {z:.2f} mm (phi2 = "
-                    f"{math.degrees(own_phi2[i]):.1f} deg, u = "
-                    f"{zone.u[::step][j]:.2f} mm) by "
-                    f"{relief - gap[i, j]:.3f} mm: the thread is cut "
-                    "through below the tip",
-                    ViolationKind.LAND,
-                )
+                    reach_it &= np.abs(phi2[None, :] - at_phi2[lo : lo + 256, None]) > own
+                part = _smallest(np.where(reach_it, radial - R, np.inf))
+                gap[lo : lo + 256] = np.minimum(gap[lo : lo + 256], part)
+        return gap
+
+    def cuts(pts: FloatArray, at_phi2: FloatArray, at_u: FloatArray) -> list[Violation]:
+        """The violations among the flank points (n, 3) at wheel angles and heights (n,)."""
+        gap = gaps(pts, at_phi2) if len(pts) else np.zeros(0)
+        where = "at z1 = {:.2f} mm (phi2 = {:.1f} deg, u = {:.2f} mm)"
+        return [
+            Violation(
+                abs(float(p[2])),
+                f"the roller of the neighbouring pass cuts flank {flank} "
+                f"{where.format(p[2], math.degrees(p2), h)} by {relief - g:.3f} mm: "
+                "the thread is cut through below the tip"
+                if g < relief
+                else f"the roller of the neighbouring pass comes within {g - relief:.4f} mm "
+                f"of flank {flank} {where.format(p[2], math.degrees(p2), h)}: the thread "
+                f"is all but cut through below the tip (it keeps {wall - relief:.4f} mm, "
+                "0.002 R)",
+                ViolationKind.LAND,
             )
+            for p, p2, h, g in zip(pts, at_phi2, at_u, gap, strict=True)
+            if g < wall
+        ]
+
+    step = CUT_STRIDE * float(np.diff(zone.phi2).max(initial=0.0))
+    band = 2 * design.a * step  # the roller's axis moves a dphi2 cos phi2 along the worm
+    found = []
+    for flank in FLANKS:
+        pts = env.flank_points(uu, pp / env.i21, flank)
+        inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
+        coarse = np.zeros(inside.shape, bool)
+        coarse[::CUT_STRIDE, ::CUT_STRIDE] = True
+        at = np.argwhere(coarse & inside)
+        listed = cuts(pts[at[:, 0], at[:, 1]], zone.phi2[at[:, 0]], u[at[:, 1]])
+        if not listed:
+            continue
+        z_c = min(v.distance for v in listed)
+        width = band
+        while True:
+            z = np.abs(pts[..., 2])
+            at = np.argwhere(inside & ~coarse & (z >= z_c - width) & (z <= z_c))
+            more = cuts(pts[at[:, 0], at[:, 1]], zone.phi2[at[:, 0]], u[at[:, 1]])
+            nearest = min((v.distance for v in more), default=z_c)
+            if nearest > z_c - width + 0.25 * band or width >= z_c:
+                break
+            width *= 2
+        found += listed + more
     return found
 
 

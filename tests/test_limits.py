@@ -83,10 +83,19 @@ def _roller_frame(env, pts, phi1, phi2):
     return np.stack([x * c2 + pts[..., 2] * s2 - env.a, -x * s2 + pts[..., 2] * c2, yn], -1)
 
 
-def _deepest_roller_intrusion(d, pts, n_sweep=4001):
-    """Second method for 'no roller cuts the flank': sweep the physical roller body of every
-    worm start over the whole mesh and return, per point, how deep it ever lies inside it, mm.
-    The generating roller itself only touches its point (depth ~0)."""
+def _deepest_roller_intrusion(d, pts, n_sweep=4001, u_from=None):
+    """Second method for 'no roller cuts the flank': sweep the physical roller body (from
+    ``u_from``, default ``u_min``) of every worm start over the whole mesh and return, per
+    point, how deep it ever lies inside it, mm. The generating roller itself only touches its
+    point (depth ~0)."""
+    if len(pts) > 2000:
+        return np.concatenate(
+            [
+                _deepest_roller_intrusion(d, p, n_sweep, u_from)
+                for p in np.array_split(pts, len(pts) // 2000 + 1)
+            ]
+        )
+    u_from = d.u_min if u_from is None else u_from
     env = d.envelope
     sweep = np.linspace(-meshing.reach_angle(d), meshing.reach_angle(d), n_sweep)
     pts = pts * np.array([1.0, 1.0, d.hand])  # the right-hand model's frame
@@ -97,7 +106,7 @@ def _deepest_roller_intrusion(d, pts, n_sweep=4001):
             [c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1], pts[:, 2]], -1
         )  # into the frame of start k
         q = _roller_frame(env, turned[None], sweep[:, None] / env.i21, sweep[:, None])
-        on_roller = (q[..., 2] >= d.u_min) & (q[..., 2] <= d.u_max)
+        on_roller = (q[..., 2] >= u_from) & (q[..., 2] <= d.u_max)
         depth = np.maximum(
             depth, np.where(on_roller, d.R - np.hypot(q[..., 0], q[..., 1]), -np.inf).max(0)
         )
@@ -143,6 +152,53 @@ def test_worm_ends_before_the_neighbouring_pass_cuts_through_the_thread_below_th
     with pytest.raises(DesignError) as err:
         resolve(params_from_mapping(dict(CUT_THROUGH, worm_length=61.0), {"worm_length"}))
     assert err.value.parameter == "worm_length" and "cut through" in str(err.value)
+
+
+GRAZING = dict(
+    centre_distance=179.89,
+    worm_starts=3,
+    roller_count=21,
+    roller_radius=16.016,
+    throat_coefficient=0.1387,
+    hand="left",
+    layout="single",
+)
+"""Case 388 of the 1,000-design run: near the worm ends the neighbouring grooves graze."""
+
+
+@pytest.mark.proof  # 6 s: the dense second method
+def test_the_worm_ends_before_the_neighbouring_grooves_meet_where_they_graze():
+    """The CAD groove's roller (lengthened END_MARGIN R) of the other passes, swept at 4,001
+    positions against its flank from that end up (a grid 2 x denser than the rule's): no
+    point inside the resolved worm lies in it, while the worm the coarse pass alone allowed
+    (69.737 mm) has points in it near its ends, where its grooves could not be sewn."""
+    from rollerworm.geometry.envelope import FLANKS
+    from rollerworm.geometry.params import params_from_mapping
+
+    d = resolve(params_from_mapping(GRAZING))
+    u_lo = d.u_min - limits.END_MARGIN * d.R
+    old_half = 69.737 / 2
+    assert d.worm_length / 2 < old_half - 1.0  # 67.500 mm
+    reach = meshing.reach_angle(d)
+    phi2 = np.linspace(-reach, reach, 961)
+    u = np.linspace(u_lo, d.u_max, 121)
+    deepest = {}
+    for flank in FLANKS:
+        pts = d.envelope.flank_points(u[None, :], phi2[:, None] / d.envelope.i21, flank)
+        pts = pts.reshape(-1, 3)
+        keep = (
+            (np.hypot(pts[:, 0], pts[:, 1]) <= d.tip_radius)
+            & (np.abs(pts[:, 2]) >= d.worm_length / 2 - 3.0)
+            & (np.abs(pts[:, 2]) <= old_half)
+        )
+        pts = pts[keep]
+        depth = _deepest_roller_intrusion(d, pts, n_sweep=4001, u_from=u_lo)
+        # the generating roller touches its own point: depth ~0 (within the sweep's spacing)
+        inside = np.abs(pts[:, 2]) <= d.worm_length / 2
+        deepest[flank] = (depth[inside].max(), depth[~inside].max())
+    # measured: 6e-14 mm inside (the generating roller's touch), 6.9 um beyond it on flank B
+    assert max(inner for inner, _ in deepest.values()) < 1e-6
+    assert max(outer for _, outer in deepest.values()) > 3e-3
 
 
 def test_thread_land_of_sample_matches_pitch_minus_groove_width_at_centre(sample_design):
