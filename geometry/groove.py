@@ -2,8 +2,10 @@
 
 Pure numpy, worm frame ``S1`` (mm, rad). The groove of one start is the volume swept by a
 roller lengthened below its free end; its boundary is sampled in bands of at most half a worm
-turn in ``phi1`` (flank A, flank B, bottom and top per band, plus two end caps). Neighbouring
-bands share their boundary column exactly, so the faces fitted to them meet edge to edge.
+turn in ``phi1`` (flank A, flank B, bottom and top per band, plus two end caps), each of
+``N_PHI`` columns, or twice the intervals where the fit needs them (:func:`band_columns`).
+Neighbouring bands share their boundary column exactly, so the faces fitted to them meet edge
+to edge.
 Why it is built this way, and what fails otherwise: ``docs/model.md`` section 7.
 
 Rules, relative to the roller radius R:
@@ -41,8 +43,8 @@ ANGLE_MARGIN = math.radians(0.5)  # groove continued beyond the last touching wh
 BAND_ANGLE = math.pi  # largest phi1 span of one face: half a worm turn
 N_U, N_PHI = 15, 25  # grid rows along u, grid columns per band (fit < 1 um, see tests)
 FIT_TOLERANCE = 1e-4  # mm: a band's columns are doubled until its estimated fit error is below
-# at most once: four times the intervals made a trim curve of that random design fail to
-# converge (fit_error), and twice brought its flank from 1.85 to 0.09 um off eq. (22)
+# at most once: for the random design of fit_error twice the intervals brought its flank from
+# 1.85 to 0.09 um off eq. (22), and four times made its faces ring more and a trim curve fail
 MAX_DOUBLINGS = 1
 N_S = 5  # grid rows across the ruled top face
 N_B = 33  # grid rows across the bottom profile (flank A to flank B)
@@ -171,7 +173,9 @@ def fit_error(
     is compared with eq. (22) at the row's own ``u`` there, along the flank normal. Where the
     groove floor rises over the limit line (:func:`u_rows`) the rows bend sharply between two
     columns: a random design (a = 144.973, Z1 = 2, Z2 = 19, R = 8.944, k1 = 0.1415, left)
-    had its flank 1.85 um off eq. (22) there with 25 columns, and an estimate of 3.1 um.
+    had its flank 1.85 um off eq. (22) there with 25 columns, and an estimate of 3.1 um. Near
+    such a bend the face rings more than the estimate says (79 um in that band's last
+    interval, beyond the blank), so ``FIT_TOLERANCE`` is a tenth of the audit's bound.
 
     Args:
         design: The drive.
