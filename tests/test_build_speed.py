@@ -298,14 +298,16 @@ def test_multi_start_worm_cut_with_one_compound_tool_equals_one_tool_per_start()
 @pytest.mark.proof
 def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     """The design of the 300-design run (seed 2026, case seed 2061) whose compound cut comes out
-    invalid: the fallback's cut is redone with one tool per start, and is the worm."""
+    invalid, at the length the cut-through rule gave it until the 1,000-design run: the
+    fallback's cut is redone with one tool per start, and is the worm. At the length the rule
+    gives it now, 0.86 mm shorter, it is sewn from its faces."""
     from rollerworm.cad.audit import audit_worm
     from rollerworm.cad.surfaces import is_valid
     from rollerworm.cad.worm import build_worm
     from rollerworm.geometry.params import params_from_mapping
     from rollerworm.geometry.rules import resolve
 
-    design = resolve(
+    resolved = resolve(
         params_from_mapping(
             dict(
                 centre_distance=131.174,
@@ -319,6 +321,11 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
         )
     )
     import rollerworm.cad.worm as cw
+
+    sewn = build_worm(resolved)
+    assert resolved.worm_length == pytest.approx(37.1274, abs=1e-4)
+    assert sewn.construction == "assembled from its faces"
+    design = resolved.with_length(37.984800714179876)  # the rule's length until then
 
     # the Boolean fallback: the compound cut is redone per start, valid, 59 faces
     ((z_range, offsets),) = design.sections()
