@@ -9,7 +9,6 @@ missing cases; a journal of other settings is refused. The case runner here is a
 from __future__ import annotations
 
 import concurrent.futures
-import importlib.util
 import json
 import random
 import threading
@@ -17,11 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-
-_SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "fuzz_designs.py"
-_spec = importlib.util.spec_from_file_location("fuzz_designs", _SCRIPT)
-fuzz = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(fuzz)
+from run_cases import fuzz
 
 SEED = 7
 COUNT = 20

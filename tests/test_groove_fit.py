@@ -1,10 +1,12 @@
-"""The groove's columns: the fit-error estimate, the bands it refines, and two random designs
-of the 1,000-design run that failed their audit (a flank 1.85 um off, a worm inside out)."""
+"""The groove's columns: the fit-error estimate, the bands it refines, and two designs of the
+1,000-design run (``tests/run_cases.py``) that failed their audit (a flank 1.85 um off, a worm
+inside out)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from run_cases import run_case
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cad.audit import audit_worm, distances_to_faces
@@ -15,28 +17,12 @@ from rollerworm.geometry.limits import limit_line
 from rollerworm.geometry.params import load_params, params_from_mapping
 from rollerworm.geometry.rules import resolve
 
-RAISED = dict(
-    centre_distance=144.973,
-    worm_starts=2,
-    roller_count=19,
-    roller_radius=8.944,
-    throat_coefficient=0.1415,
-    hand="left",
-    layout="single",
-)
-"""Case 999 of the 1,000-design run (seed 2026): near one worm end the floor rises 1.8 mm over
-the limit line within four columns; with 25 columns its sewn flank lay 1.85 um off eq. (22)."""
+RAISED = run_case(999)
+"""Near one worm end its floor rises 1.8 mm over the limit line within four columns; with 25
+columns its sewn flank lay 1.85 um off eq. (22) (a = 144.973, Z1 = 2, Z2 = 19, R = 8.944)."""
 
-INSIDE_OUT = dict(
-    centre_distance=106.803,
-    worm_starts=1,
-    roller_count=56,
-    roller_radius=2.562,
-    throat_coefficient=0.3916,
-    hand="right",
-    layout="single",
-)
-"""Case 434 of the run: OCCT's classifier of the point at infinity calls it inside out."""
+INSIDE_OUT = run_case(434)
+"""OCCT's classifier of the point at infinity called it inside out (a = 106.803, Z1 = 1)."""
 
 
 def test_the_midpoint_cubic_is_exact_for_cubics_and_fourth_order_otherwise():

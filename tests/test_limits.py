@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 from conftest import SAMPLE
+from run_cases import run_case
 
 from rollerworm.geometry import limits, meshing
 from rollerworm.geometry.errors import DesignError
@@ -154,16 +155,9 @@ def test_worm_ends_before_the_neighbouring_pass_cuts_through_the_thread_below_th
     assert err.value.parameter == "worm_length" and "cut through" in str(err.value)
 
 
-GRAZING = dict(
-    centre_distance=179.89,
-    worm_starts=3,
-    roller_count=21,
-    roller_radius=16.016,
-    throat_coefficient=0.1387,
-    hand="left",
-    layout="single",
-)
-"""Case 388 of the 1,000-design run: near the worm ends the neighbouring grooves graze."""
+GRAZING = 388
+"""Case of the 1,000-design run (a = 179.89, Z1 = 3, R = 16.016): near the worm ends the
+neighbouring grooves graze."""
 
 
 @pytest.mark.proof  # 6 s: the dense second method
@@ -175,7 +169,7 @@ def test_the_worm_ends_before_the_neighbouring_grooves_meet_where_they_graze():
     from rollerworm.geometry.envelope import FLANKS
     from rollerworm.geometry.params import params_from_mapping
 
-    d = resolve(params_from_mapping(GRAZING))
+    d = resolve(params_from_mapping(run_case(GRAZING)))
     u_lo = d.u_min - limits.END_MARGIN * d.R
     old_half = 69.737 / 2
     assert d.worm_length / 2 < old_half - 1.0  # 67.500 mm

@@ -19,20 +19,14 @@ behaviour (deterministic cases, the resumable journal, the tally) is ``test_fuzz
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import os
-from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, Phase, example, given, settings
 from hypothesis import strategies as st
-
-_SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "fuzz_designs.py"
-_spec = importlib.util.spec_from_file_location("fuzz_designs", _SCRIPT)
-fuzz = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(fuzz)
+from run_cases import fuzz
 
 EXAMPLES = int(os.environ.get("ROLLERWORM_FUZZ_EXAMPLES", "10"))
 

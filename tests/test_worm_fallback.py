@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from cad_samples import boolean_worm
+from run_cases import run_case
 
 from rollerworm.cad import surfaces as sf
 from rollerworm.cad import worm as cad_worm
@@ -174,21 +175,16 @@ def test_a_split_worm_whose_merged_fuse_was_invalid_builds_valid():
     assert audit_worm(design, worm.shape).passed
 
 
-GRAZING_GROOVES = {
-    714: dict(centre_distance=65.43, worm_starts=2, roller_count=34, roller_radius=4.899,
-              throat_coefficient=0.1286, hand="left", layout="single"),
-    388: dict(centre_distance=179.89, worm_starts=3, roller_count=21, roller_radius=16.016,
-              throat_coefficient=0.1387, hand="left", layout="single"),
-}  # fmt: skip
+GRAZING_GROOVES = (714, 388)
 """Cases of the 1,000-design run whose default worm ended where the neighbouring grooves
 graze: their trim curves crossed on an end plane and the Boolean fallback gave 2 solids (714)
 or a wrong worm (388, a flank 226 um off). The cut-through rule now ends them inside."""
 
 
 @pytest.mark.proof  # 10 s each
-@pytest.mark.parametrize("case", sorted(GRAZING_GROOVES))
+@pytest.mark.parametrize("case", GRAZING_GROOVES)
 def test_a_worm_whose_neighbouring_grooves_graze_near_its_ends_is_sewn(case):
-    design = resolve(params_from_mapping(GRAZING_GROOVES[case]))
+    design = resolve(params_from_mapping(run_case(case)))
     worm = cad_worm.build_worm(design)
     assert worm.construction == "assembled from its faces"
     report = audit_worm(design, worm.shape, flank_points=100, step=True)
