@@ -227,6 +227,17 @@ def band_columns(
     return phi[::2], u[:, ::2]
 
 
+def band_edges(
+    design: Design, z_range: tuple[float, float], margin: float = ANGLE_MARGIN
+) -> FloatArray:
+    """Worm angles (rad) where the groove's bands of at most ``BAND_ANGLE`` begin and end, over
+    the wheel angles that touch ``z_range`` (:func:`groove_phi2_range`)."""
+    i21 = design.envelope.i21
+    p2_lo, p2_hi = groove_phi2_range(design, z_range, margin)
+    lo, hi = p2_lo / i21, p2_hi / i21
+    return np.linspace(lo, hi, max(1, math.ceil((hi - lo) / BAND_ANGLE - 1e-9)) + 1)
+
+
 def sample_groove(
     design: Design,
     offsets: Mapping[str, float],
@@ -249,12 +260,10 @@ def sample_groove(
         The banded grids; neighbouring bands share their boundary column exactly.
     """
     env = design.envelope
-    p2_lo, p2_hi = groove_phi2_range(design, z_range, margin)
-    lo, hi = p2_lo / env.i21, p2_hi / env.i21
-    n_bands = max(1, math.ceil((hi - lo) / BAND_ANGLE - 1e-9))
-    edges = np.linspace(lo, hi, n_bands + 1)
+    edges = band_edges(design, z_range, margin)
     sampled = [
-        band_columns(design, offsets, edges[k], edges[k + 1], columns) for k in range(n_bands)
+        band_columns(design, offsets, lo, hi, columns)
+        for lo, hi in zip(edges[:-1], edges[1:], strict=True)
     ]
     cols = [phi1 for phi1, _ in sampled]
     # the bottom profiles of all columns in one call: their row alignment is groove-wide,

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .arrays import FloatArray, Floats
 from .choices import Layout
@@ -410,8 +411,9 @@ def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721) ->
                 gap[lo : lo + 256] = np.minimum(gap[lo : lo + 256], part)
         return gap
 
-    def cuts(pts: FloatArray, at_phi2: FloatArray, at_u: FloatArray) -> list[Violation]:
-        """The violations among the flank points (n, 3) at wheel angles and heights (n,)."""
+    def cuts(flank: str, pts: FloatArray, at: NDArray[np.intp]) -> list[Violation]:
+        """The violations among the flank's grid points ``at`` (k, 2): (phi2, u) indices."""
+        pts, at_phi2, at_u = pts[at[:, 0], at[:, 1]], zone.phi2[at[:, 0]], u[at[:, 1]]
         gap = gaps(pts, at_phi2) if len(pts) else np.zeros(0)
         where = "at z1 = {:.2f} mm (phi2 = {:.1f} deg, u = {:.2f} mm)"
         return [
@@ -424,7 +426,7 @@ def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721) ->
                 else f"the roller of the neighbouring pass comes within {g - relief:.4f} mm "
                 f"of flank {flank} {where.format(p[2], math.degrees(p2), h)}: the thread "
                 f"is all but cut through below the tip (it keeps {wall - relief:.4f} mm, "
-                "0.002 R)",
+                f"{CUT_WALL:g} R)",
                 ViolationKind.LAND,
             )
             for p, p2, h, g in zip(pts, at_phi2, at_u, gap, strict=True)
@@ -439,16 +441,14 @@ def _thread_cut_through(design: Design, zone: WorkingZone, n_phi2: int = 721) ->
         inside = np.hypot(pts[..., 0], pts[..., 1]) <= design.tip_radius
         coarse = np.zeros(inside.shape, bool)
         coarse[::CUT_STRIDE, ::CUT_STRIDE] = True
-        at = np.argwhere(coarse & inside)
-        listed = cuts(pts[at[:, 0], at[:, 1]], zone.phi2[at[:, 0]], u[at[:, 1]])
+        listed = cuts(flank, pts, np.argwhere(coarse & inside))
         if not listed:
             continue
         z_c = min(v.distance for v in listed)
         width = band
+        z = np.abs(pts[..., 2])
         while True:
-            z = np.abs(pts[..., 2])
-            at = np.argwhere(inside & ~coarse & (z >= z_c - width) & (z <= z_c))
-            more = cuts(pts[at[:, 0], at[:, 1]], zone.phi2[at[:, 0]], u[at[:, 1]])
+            more = cuts(flank, pts, np.argwhere(inside & ~coarse & (z >= z_c - width) & (z <= z_c)))
             nearest = min((v.distance for v in more), default=z_c)
             if nearest > z_c - width + 0.25 * band or width >= z_c:
                 break

@@ -42,13 +42,10 @@ def test_the_midpoint_cubic_is_exact_for_cubics_and_fourth_order_otherwise():
 
 
 def _band(design, k, columns):
-    env = design.envelope
-    p2 = G.groove_phi2_range(design, (-design.worm_length / 2, design.worm_length / 2))
-    lo, hi = p2[0] / env.i21, p2[1] / env.i21
-    n = max(1, int(np.ceil((hi - lo) / G.BAND_ANGLE - 1e-9)))
-    edges = np.linspace(lo, hi, n + 1)
+    """Band ``k``'s ``columns`` columns and interval middles, and the rows there."""
+    edges = G.band_edges(design, (-design.worm_length / 2, design.worm_length / 2))
     phi = np.linspace(edges[k], edges[k + 1], 2 * columns - 1)
-    return phi, G.u_rows(design, env.i21 * phi)
+    return phi, G.u_rows(design, design.envelope.i21 * phi)
 
 
 def _face_error_in_the_working_length(design, phi, u):
@@ -144,6 +141,20 @@ def test_the_worm_that_came_out_inside_out_is_outward_in_memory_and_in_its_step_
     report = audit_worm(design, worm.shape, flank_points=50, step=True)
     assert report.passed, report.failures
     assert report.step_volume_mm3 == pytest.approx(sf.volume(worm.shape), rel=1e-9)
+
+
+def test_the_nearest_approach_between_samples_is_the_parabolas_vertex():
+    from rollerworm.geometry.limits import _smallest
+
+    t = np.linspace(-1.0, 1.0, 21)
+    centre = np.array([0.0137, -0.31, 1.2])  # the last one's minimum lies past the samples
+    d = 3.0 * (t[None, :] - centre[:, None]) ** 2 - 0.5
+    got = _smallest(d)
+    np.testing.assert_allclose(got[:2], -0.5, rtol=0, atol=1e-12)  # a quadratic: exact
+    assert got[2] == d[2].min()  # at the end sample: no parabola
+    # undefined neighbours (inf) leave the least sample
+    d[0, 11] = np.inf
+    assert _smallest(d[:1])[0] == np.min(d[0])
 
 
 def test_sewing_turns_a_shell_outward_by_its_top_plane():
