@@ -94,10 +94,9 @@ def faces(
         x, y = near / scale
         what = sorted({curves[a].kind.value, curves[b].kind.value})
         if what == ["trim curve"]:
-            raise InternalError(
-                f"two trim curves cross near ({x:.3f}, {y:.3f}): the sampled groove intersects "
-                "itself there"
-            )
+            # the groove meeting itself or a neighbouring start's, or a face's fit hooking
+            # across its neighbour's (docs/model.md section 15): the curves do not say which
+            raise InternalError(f"two trim curves cross near ({x:.3f}, {y:.3f})")
         other = next(k for k in what if k != "trim curve")
         raise InternalError(f"a trim curve crosses a {other} near ({x:.3f}, {y:.3f})")
     nodes = PointIds(1e-6)

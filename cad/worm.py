@@ -20,6 +20,9 @@ opposite; the sections are joined by a neck below the groove bottom. A bore feat
 bore from the blank turned solid, in one more Boolean cut after the grooves (fresh arguments);
 a plain bore is turned with the blank. A cut that does not give one valid solid is redone
 with the next groove sampling of :data:`SAMPLINGS` (``docs/model.md`` section 15).
+
+That cut is the fallback: :func:`build_worm` first assembles each section from its trimmed
+faces (:mod:`rollerworm.cad.worm_faces`), with the first :data:`FACE_SAMPLINGS` samplings.
 """
 
 from __future__ import annotations
@@ -121,11 +124,14 @@ def _blank(design: Design, z_range: tuple[float, float]):
     return sf.revolved(_meridian(design, z_range).vertices)
 
 
-def _sewn_section(design: Design, z_range, offsets, groove: Groove | None = None):
+def _sewn_section(
+    design: Design, z_range, offsets, sampling: GrooveSampling, groove: Groove | None = None
+):
     """One worm section assembled from its faces (no Boolean), and the sampled groove
-    (``groove``: sampled already, by :func:`~rollerworm.geometry.groove.section_grooves`)."""
+    (``groove``: sampled already with ``sampling``, e.g. by
+    :func:`~rollerworm.geometry.groove.section_grooves`)."""
     if groove is None:
-        groove = sample_groove(design, offsets, z_range)
+        groove = sample_groove(design, offsets, z_range, sampling.margin, sampling.columns)
     solid = section_solid(groove_faces(groove), _meridian(design, z_range), design.z1)
     return solid, groove
 
@@ -188,16 +194,28 @@ SAMPLINGS = (
 )
 
 
+FACE_SAMPLINGS = 3
+"""How many of :data:`SAMPLINGS` (the first) the assembly from the faces is tried with before
+the Boolean cut. Of the 1,000-design run's 7 designs whose faces failed with the first, the
+second and the third each sewed the same 6, and no sampling sewed the seventh (case 510: its
+trim curves cross at the same place, within 0.1 mm, in all 8 layouts), so more would only delay
+its cut (each try costs about a build of the faces)."""
+
+
 def build_worm(design: Design, grooves: tuple[Groove, ...] | None = None) -> WormSolid:
     """Build the worm solid of a design.
 
     Each section is assembled from its faces (:func:`rollerworm.cad.worm_faces.section_solid`:
     trimmed groove faces and blank faces sewn, no Boolean). Should that fail, or give a solid
-    BRepCheck rejects, the Boolean cut of the blank by the groove is the fallback, tried with
-    the groove sampled as in ``SAMPLINGS``, in order, until it gives one valid solid (OCCT's
-    cut of some short worms came out empty or invalid with the first sampling and whole with
-    another: a = 150, Z2 = 120, R = 3.5, worm length 15.0 to 16.0 mm). ``construction`` names
-    the way used and the failures before it.
+    BRepCheck rejects, it is assembled again from the groove sampled as in the next of the
+    first :data:`FACE_SAMPLINGS` of ``SAMPLINGS``: a worm end that falls where one band's fit
+    rings a fraction of a micrometre (a face's trim curve then hooks across its neighbour's on
+    the end plane, or the sewn solid fails BRepCheck) lies elsewhere in another band layout
+    (``docs/model.md`` section 15). Only when these fail is the Boolean cut of the blank by
+    the groove the fallback, tried with every sampling in order until it gives one valid solid
+    (OCCT's cut of some short worms came out empty or invalid with the first sampling and
+    whole with another: a = 150, Z2 = 120, R = 3.5, worm length 15.0 to 16.0 mm).
+    ``construction`` names the way used and the failures before it.
 
     Args:
         design: A resolved drive.
@@ -218,11 +236,21 @@ def build_worm(design: Design, grooves: tuple[Groove, ...] | None = None) -> Wor
         raise ValueError(
             f"grooves holds {len(grooves)} grooves for {len(design.sections())} sections"
         )
+    default = SAMPLINGS[0]
     ways = [
         (
             "assembled from its faces",
-            lambda i, z, off: _sewn_section(design, z, off, grooves[i] if grooves else None),
+            lambda i, z, off: _sewn_section(
+                design, z, off, default, grooves[i] if grooves else None
+            ),
         )
+    ]
+    ways += [
+        (
+            f"assembled from its faces ({sampling.describe()})",
+            lambda i, z, off, sampling=sampling: _sewn_section(design, z, off, sampling),
+        )
+        for sampling in SAMPLINGS[1:FACE_SAMPLINGS]
     ]
     ways += [
         (

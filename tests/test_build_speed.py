@@ -333,12 +333,17 @@ def test_an_invalid_compound_cut_is_redone_with_one_tool_per_start():
     assert is_valid(cut) and sf.face_count(cut) == 59
     # this design's sampled groove intersects itself near the worm end (its bottom crosses
     # flank B on the end plane, docs/model.md section 15): its faces cannot be sewn without
-    # that intersection's cut, so the build falls back to the Boolean and says where
+    # that intersection's cut, in any band layout, so the build falls back to the Boolean and
+    # says where
     worm = build_worm(design)
+    plane = "on the blank's plane at z = 18.992 mm, in (x, y): two trim curves cross near"
     assert worm.construction == (
         "Boolean cut of the blank by the groove (groove continued 0.5 deg, 25 columns), "
-        "after assembled from its faces: on the blank's plane at z = 18.992 mm, in (x, y): two "
-        "trim curves cross near (10.104, 14.712): the sampled groove intersects itself there"
+        f"after assembled from its faces: {plane} (10.104, 14.712); "
+        f"assembled from its faces (groove continued 1.7 deg, 25 columns): {plane} "
+        "(10.077, 14.690); "
+        f"assembled from its faces (groove continued 2.9 deg, 25 columns): {plane} "
+        "(10.077, 14.690)"
     )
     shape = worm.shape
     assert is_valid(shape)

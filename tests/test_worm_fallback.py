@@ -189,3 +189,26 @@ def test_a_worm_whose_neighbouring_grooves_graze_near_its_ends_is_sewn(case):
     assert worm.construction == "assembled from its faces"
     report = audit_worm(design, worm.shape, flank_points=100, step=True)
     assert report.passed, report.failures
+
+
+@pytest.mark.proof  # 40 s
+def test_a_worm_end_where_one_band_layout_rings_is_sewn_in_the_next():
+    """Case 558 of the 1,000-design run: with the default sampling, the rounded kink's face
+    rings 0.44 um below the floor between the two columns around the end plane, and its trim
+    curve there hooks across the chord piece's (docs/model.md section 15); with the groove
+    continued 1.7 deg the columns lie elsewhere and the faces sew. A third layout (2.9 deg)
+    gives the same worm."""
+    design = resolve(params_from_mapping(run_case(558)))
+    ((z_range, offsets),) = design.sections()
+    with pytest.raises(InternalError, match="two trim curves cross near"):
+        cad_worm._sewn_section(design, z_range, offsets, cad_worm.SAMPLINGS[0])
+    worm = cad_worm.build_worm(design)
+    assert worm.construction.startswith(
+        "assembled from its faces (groove continued 1.7 deg, 25 columns), after assembled "
+        "from its faces: on the blank's plane at z = 44.281 mm"
+    )
+    report = audit_worm(design, worm.shape, flank_points=100, step=True, stl_tolerance=0.01)
+    assert report.passed, report.failures
+    other, _ = cad_worm._sewn_section(design, z_range, offsets, cad_worm.SAMPLINGS[2])
+    assert sf.is_valid(other)
+    assert sf.volume(other) == pytest.approx(sf.volume(worm.shape), rel=1e-6)
