@@ -182,7 +182,11 @@ def test_a_failed_assembly_falls_back_to_the_boolean_cut_and_says_so(monkeypatch
     monkeypatch.setattr(cad_worm, "section_solid", fail)
     worm = cad_worm.build_worm(d)
     assert worm.construction.startswith("Boolean cut of the blank by the groove (groove continued")
-    assert worm.construction.endswith("after assembled from its faces: forced for the test")
+    assert worm.construction.endswith(
+        "after assembled from its faces: forced for the test; "
+        "assembled from its faces (groove continued 1.7 deg, 25 columns): forced for the test; "
+        "assembled from its faces (groove continued 2.9 deg, 25 columns): forced for the test"
+    )
     assert sf.is_valid(worm.shape)
 
 
