@@ -199,14 +199,14 @@ def _one_boolean(design, worm, tol: float, repeat: int = 10) -> float:
     import manifold3d as m3d
 
     from rollerworm.checker.interference import WormWedges, _volume, placed_parts
-    from rollerworm.checker.wheel_solids import roller_affine, shrunk_solids
+    from rollerworm.checker.wheel_solids import roller_affine, roller_solids
     from rollerworm.checker.worm_mesh import worm_mesh
     from rollerworm.geometry.wheel import WheelLayout
 
     mesh = worm_mesh(worm, design, tol)
     geom = WheelLayout.of(design)
     wedges = WormWedges.split(mesh.solid, mesh.vertices)
-    solids = shrunk_solids(geom, tol)
+    solids = roller_solids(geom, tol, None)  # per roller: none has its own radius here
     phi2 = float(design.envelope.wheel_angle(0.0, 0, design.z2))
     mats = {
         j: roller_affine(design, 0.0, phi2 + 2 * math.pi * j / design.z2) for j in range(design.z2)
