@@ -11,44 +11,30 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 from types import ModuleType
+from typing import Any
 
 from ..export.atomic import OutputError
 from ..geometry.errors import DesignError, InternalError, RollerwormError
-from . import (
-    analyze,
-    build,
-    check,
-    explore,
-    info,
-    inspect,
-    load,
-    machine,
-    probe_plan,
-    report,
-    stiffness,
-    sweep,
-    tca,
-    tolerance,
-)
 
-# command name -> module providing ``add_arguments(parser)`` and ``run(args, params) -> int``
-# (each imports its heavy packages inside ``run``, so building the parser stays light)
-_COMMANDS: dict[str, tuple[ModuleType, str]] = {
-    "info": (info, "resolved dimensions, rollers in mesh, undercut margin"),
-    "build": (build, "worm and wheel solids, STEP/STL/GLB, report"),
-    "check": (check, "interference and backlash of worm and roller wheel over a mesh cycle"),
-    "analyze": (analyze, "contact lines, curvature, lubrication angle, velocities along the mesh"),
-    "sweep": (sweep, "parameter study of the meshing quantities"),
-    "tca": (tca, "transmission error and backlash under assembly errors"),
-    "load": (load, "load sharing, Hertz pressure, film, efficiency, roller life"),
-    "machine": (machine, "4-axis G-code cutting the worm by the generating method"),
-    "explore": (explore, "multi-objective design search on dask (optuna)"),
-    "tolerance": (tolerance, "Monte Carlo tolerance analysis on dask: backlash, TE, yields"),
-    "stiffness": (stiffness, "torque-twist loop: lost motion, backlash, torsional rigidity"),
-    "probe-plan": (probe_plan, "points a CMM touches on every worm flank, with the frame"),
-    "inspect": (inspect, "measured worm against the design: deviation maps, predicted drive"),
-    "report": (report, "one self-contained report.html: 3D view, design, check, analyses"),
+# command name -> its help; the command's module (:func:`_command_module`) provides
+# ``add_arguments(parser)`` and ``run(args, params) -> int``
+_COMMANDS: dict[str, str] = {
+    "info": "resolved dimensions, rollers in mesh, undercut margin",
+    "build": "worm and wheel solids, STEP/STL/GLB, report",
+    "check": "interference and backlash of worm and roller wheel over a mesh cycle",
+    "analyze": "contact lines, curvature, lubrication angle, velocities along the mesh",
+    "sweep": "parameter study of the meshing quantities",
+    "tca": "transmission error and backlash under assembly errors",
+    "load": "load sharing, Hertz pressure, film, efficiency, roller life",
+    "machine": "4-axis G-code cutting the worm by the generating method",
+    "explore": "multi-objective design search on dask (optuna)",
+    "tolerance": "Monte Carlo tolerance analysis on dask: backlash, TE, yields",
+    "stiffness": "torque-twist loop: lost motion, backlash, torsional rigidity",
+    "probe-plan": "points a CMM touches on every worm flank, with the frame",
+    "inspect": "measured worm against the design: deviation maps, predicted drive",
+    "report": "one self-contained report.html: 3D view, design, check, analyses",
 }
 
 
@@ -71,14 +57,96 @@ class _Parser(argparse.ArgumentParser):
         raise DesignError(f"{self.prog.removeprefix('rollerworm').strip() or 'usage'}: {message}")
 
 
+def _command_module(name: str) -> ModuleType:
+    """The module of the command ``name`` (a key of ``_COMMANDS``), imported now; each import
+    is written out, an arrow the layering rules see (tests/test_layering.py)."""
+    if name == "info":
+        from . import info
+
+        return info
+    if name == "build":
+        from . import build
+
+        return build
+    if name == "check":
+        from . import check
+
+        return check
+    if name == "analyze":
+        from . import analyze
+
+        return analyze
+    if name == "sweep":
+        from . import sweep
+
+        return sweep
+    if name == "tca":
+        from . import tca
+
+        return tca
+    if name == "load":
+        from . import load
+
+        return load
+    if name == "machine":
+        from . import machine
+
+        return machine
+    if name == "explore":
+        from . import explore
+
+        return explore
+    if name == "tolerance":
+        from . import tolerance
+
+        return tolerance
+    if name == "stiffness":
+        from . import stiffness
+
+        return stiffness
+    if name == "probe-plan":
+        from . import probe_plan
+
+        return probe_plan
+    if name == "inspect":
+        from . import inspect
+
+        return inspect
+    from . import report  # name == "report"
+
+    return report
+
+
+class _Commands(argparse._SubParsersAction):
+    """The command argument: once argparse has read the command's name, the command's module is
+    imported and adds its options, so a run imports the one command module it runs (``analyze``
+    alone pulled in ``geometry.performance``, 0.18 s, before every ``build``)."""
+
+    def __call__(
+        self,
+        parser: argparse.ArgumentParser,
+        namespace: argparse.Namespace,
+        values: str | Sequence[Any] | None,
+        option_string: str | None = None,
+    ) -> None:
+        assert isinstance(values, list)  # nargs=PARSER: the command's name, then its arguments
+        command = self._name_parser_map.get(values[0])
+        if command is not None and command.get_default("_module") is None:  # an unknown name
+            # is left to argparse's own error, which lists every command
+            module = _command_module(values[0])
+            module.add_arguments(command)
+            command.set_defaults(_module=module)
+        super().__call__(parser, namespace, values, option_string)
+
+
 def _parser() -> argparse.ArgumentParser:
     root = _Parser(
         prog="rollerworm",
         description=DESCRIPTION,
         epilog="Run 'rollerworm COMMAND --help' for the options of a command.",
     )
-    sub = root.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name, (module, help_text) in _COMMANDS.items():
+    sub = root.add_subparsers(dest="command", required=True, parser_class=_Parser, action=_Commands)
+    for name, help_text in _COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         p.add_argument("config", help="design file (TOML), e.g. samples/paper-a75-z20.toml")
         p.add_argument(
@@ -90,8 +158,6 @@ def _parser() -> argparse.ArgumentParser:
             help="override a design key (repeatable)",
         )
         p.add_argument("--quiet", action="store_true", help="no progress output")
-        module.add_arguments(p)
-        p.set_defaults(_module=module)
     return root
 
 

@@ -80,6 +80,35 @@ def test_help_info_and_bad_input_exit_without_cad_packages(argv, code, tmp_path)
     assert result == {"code": code, "heavy": []}
 
 
+@pytest.mark.parametrize(
+    "argv", [["build", "--help"], ["build", SAMPLE, "--out", "/nonexistent-root-file/x"]]
+)
+def test_a_command_imports_its_own_module_and_no_other_command(argv):
+    from rollerworm.cli import _COMMANDS
+
+    commands = [f"rollerworm.cli.{name.replace('-', '_')}" for name in _COMMANDS]
+    code = (
+        "import contextlib, io, sys\n"
+        "from rollerworm.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()), contextlib.suppress(SystemExit):\n"
+        f"    main({argv!r})\n"
+        f"print(sorted(set(sys.modules) & set({commands!r})))\n"
+        "print('rollerworm.geometry.performance' in sys.modules)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
+    # ``analyze`` (and with it ``geometry.performance``, 0.18 s) once loaded before every build
+    assert out.split("\n")[:2] == ["['rollerworm.cli.build']", "False"]
+
+
+def test_every_command_name_loads_its_own_module():
+    from rollerworm.cli import _COMMANDS, _command_module
+
+    for name in _COMMANDS:
+        assert _command_module(name).__name__ == f"rollerworm.cli.{name.replace('-', '_')}"
+
+
 @pytest.mark.parametrize("module", ["rollerworm.pipelines.build", "rollerworm.pipelines.check"])
 def test_the_pipelines_load_ocp_only_once_they_run(module):
     # ``build`` and ``check`` start their design rules in a child while this process loads
