@@ -96,17 +96,15 @@ class Patch:
         return np.tensordot(rows, bt, axes=([1], [1])).transpose(0, 2, 1)
 
 
-def _side_paths(p: Patch) -> dict[int, tuple[FloatArray, FloatArray]]:
-    """The four sides of the parameter rectangle, counter-clockwise, 3 parameters each:
-    0 ``s = s0``, 1 ``t = t1``, 2 ``s = s1``, 3 ``t = t0``."""
+def _side_paths(p: Patch) -> tuple[FloatArray, FloatArray]:
+    """The four sides of the parameter rectangle, counter-clockwise, 3 points each: their
+    parameters ``s`` and ``t`` (4, 3), the sides in the order ``t = t0``, ``s = s1``,
+    ``t = t1``, ``s = s0``."""
     s0, s1, t0, t1 = p.bounds
     f = np.array([0.0, 0.5, 1.0])
-    return {
-        3: (s0 + f * (s1 - s0), np.full(3, t0)),
-        2: (np.full(3, s1), t0 + f * (t1 - t0)),
-        1: (s1 - f * (s1 - s0), np.full(3, t1)),
-        0: (np.full(3, s0), t1 - f * (t1 - t0)),
-    }
+    s = np.stack([s0 + f * (s1 - s0), np.full(3, s1), s1 - f * (s1 - s0), np.full(3, s0)])
+    t = np.stack([np.full(3, t0), t0 + f * (t1 - t0), np.full(3, t1), t1 - f * (t1 - t0)])
+    return s, t
 
 
 def orient(patches: list[Patch]) -> tuple[float, ...]:
@@ -124,12 +122,11 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
     sides: dict[tuple[int, frozenset[int]], list[tuple[int, FloatArray]]] = {}
     ids = PointIds(1e-5)  # mm: the sides' points agree to round-off, distinct ones are far apart
     for j, p in enumerate(patches):
-        for ss, tt in _side_paths(p).values():
-            pts = p.points(ss, tt)
-            if np.linalg.norm(pts[0] - pts[2]) < 1e-9:
-                continue  # a collapsed side
-            key = (ids.id(pts[1]), frozenset((ids.id(pts[0]), ids.id(pts[2]))))
-            sides.setdefault(key, []).append((j, pts[0]))
+        pts = p.points(*_side_paths(p))  # (side, 3 points, 3)
+        pts = pts[~(np.linalg.norm(pts[:, 0] - pts[:, 2], axis=1) < 1e-9)]  # not collapsed
+        side_ids = np.reshape(ids.ids(pts[:, [1, 0, 2]].reshape(-1, 3)), (-1, 3))
+        for (middle, a, b), ends in zip(side_ids.tolist(), pts[:, 0]):
+            sides.setdefault((middle, frozenset((a, b))), []).append((j, ends))
     links: dict[int, list[tuple[int, float]]] = {j: [] for j in range(len(patches))}
     for found in sides.values():
         if len(found) == 1:

@@ -11,10 +11,11 @@ values lie.
 
 from __future__ import annotations
 
+import functools
 import itertools
-import math
 
 import numpy as np
+import numpy.typing as npt
 
 from .arrays import FloatArray
 
@@ -32,17 +33,38 @@ class PointIds:
         if not tol > 0:
             raise ValueError(f"tol {tol!r} must be positive")
         self.tol = tol
-        self._cells: dict[tuple[int, ...], list[tuple[FloatArray, int]]] = {}
+        self._cells: dict[tuple[int, ...], list[tuple[list[float], int]]] = {}
         self.count = 0
 
     def id(self, point: FloatArray) -> int:
         """The id of ``point`` (a new one when no earlier point lies within ``tol``)."""
-        p = np.asarray(point, float)
-        cell = tuple(int(math.floor(c / self.tol)) for c in p)
-        for offset in itertools.product((-1, 0, 1), repeat=len(cell)):
-            for other, k in self._cells.get(tuple(a + b for a, b in zip(cell, offset)), ()):
-                if float(np.max(np.abs(other - p))) <= self.tol:
+        return self.ids(np.asarray(point, float)[None])[0]
+
+    def ids(self, points: FloatArray) -> list[int]:
+        """The ids of the rows of ``points`` (n, d), as n calls of :meth:`id` in row order give
+        them, with the grid cells found in one numpy step."""
+        p = np.asarray(points, float)
+        if not np.isfinite(p).all():
+            raise ValueError("a point with a coordinate that is not finite has no id")
+        cells = np.floor(p / self.tol).astype(np.int64)
+        near = (cells[:, None, :] + _offsets(p.shape[1])).tolist()  # (n, 3**d, d)
+        return [self._id(*row) for row in zip(p.tolist(), cells.tolist(), near)]
+
+    def _id(self, point: list[float], cell: list[int], near: list[list[int]]) -> int:
+        """The id of ``point`` in the grid cell ``cell``, ``near`` the cells searched."""
+        for other_cell in near:
+            for other, k in self._cells.get(tuple(other_cell), ()):
+                if max(abs(a - b) for a, b in zip(other, point)) <= self.tol:
                     return k
-        self._cells.setdefault(cell, []).append((p, self.count))
+        self._cells.setdefault(tuple(cell), []).append((point, self.count))
         self.count += 1
         return self.count - 1
+
+
+@functools.cache
+def _offsets(dimension: int) -> npt.NDArray[np.int64]:
+    """The offsets (3**dimension, dimension) of a grid cell's neighbours and itself, in the
+    order they are searched."""
+    offsets = np.array(list(itertools.product((-1, 0, 1), repeat=dimension)), np.int64)
+    offsets.setflags(write=False)
+    return offsets

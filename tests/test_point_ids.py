@@ -28,6 +28,15 @@ def test_points_farther_apart_than_the_tolerance_are_two():
     assert ids.count == 2
 
 
+def test_a_batch_of_points_gets_the_ids_of_one_call_a_point():
+    ids = PointIds(1e-6)
+    points = [[0.0, 0.0, 0.0], [0.0, 0.0, 1e-6], [0.0, 0.0, 3e-6], [-9e-7, 9e-7, 0.0]]
+    assert ids.ids(np.array(points)) == [0, 0, 1, 0]
+    assert ids.id(np.array([0.0, 0.0, 2.5e-6])) == 1
+    with pytest.raises(ValueError, match="not finite"):
+        ids.ids(np.array([[0.0, np.nan, 0.0]]))
+
+
 def test_a_tolerance_must_be_positive():
     with pytest.raises(ValueError, match="tol 0"):
         PointIds(0.0)

@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -76,6 +77,31 @@ def test_patch_orientation_agrees_with_occts_sewing(name):
         assert signs[j] == (-1.0 if f.Orientation() == TopAbs_REVERSED else 1.0)
         seen += 1
     assert seen == len(faces)
+
+
+def test_a_patch_whose_parameters_are_swapped_gets_the_opposite_sign():
+    # swapping s and t reverses the natural normal dS/ds x dS/dt; the order of the patches
+    # is no part of the answer
+    _, faces = _groove("paper-a75-z20")
+    patches = [wf.patch_of(f) for f in faces]
+    signs = orient(patches)
+    swapped = {0, 5, len(patches) - 1}
+    flipped = [
+        replace(
+            p,
+            poles=p.poles.transpose(1, 0, 2),
+            s_knots=p.t_knots,
+            t_knots=p.s_knots,
+            s_degree=p.t_degree,
+            t_degree=p.s_degree,
+        )
+        if j in swapped
+        else p
+        for j, p in enumerate(patches)
+    ]
+    assert orient(flipped[::-1])[::-1] == tuple(
+        -s if j in swapped else s for j, s in enumerate(signs)
+    )
 
 
 def _flat_square_face(half: float):
