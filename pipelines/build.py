@@ -58,6 +58,7 @@ from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from ..geometry.summary import describe
 from ..parallel import fork
+from ..parallel.allocator import loose_allocator, release_freed_memory
 from ..parallel.blas import one_blas_thread
 from .print_layout import on_plate
 
@@ -193,10 +194,18 @@ def _write(
         tasks = _shared_tasks(out, model, phi1_deg, formats)
         queue = fork.task_queue(len(tasks))
         try:
+            # the console's steady thresholds (rollerworm.cli.console) kept the worm's freed
+            # temporaries in the heap, and would keep BRepMesh's threads' too: loose, the
+            # meshing peaks at 373-390 MiB, not 379-406 (glibc's own thresholds: 381-398; with
+            # a trim threshold of 32 MiB 377-408, of 128 KiB 371-388 and 30,000 more faults)
+            loose_allocator()
             side = fork.start(partial(_side_branch, out, model, queue, tasks, formats))
             try:
                 mesh_figures = _write_meshes(out, model, stl_tolerance, formats, done)
-                _release_freed_memory()
+                # BRepMesh's threads leave tens of MiB freed in their malloc arenas: trimmed
+                # first, the B-rep audit fits under the meshing's peak (448 MiB untrimmed
+                # against 432 MiB on the sample)
+                release_freed_memory()
                 results, seconds = _run_claimed(queue, tasks)
             finally:
                 side_results, side_seconds = side.join()
@@ -225,23 +234,6 @@ def _write(
     if progress:
         progress("report")
     return report
-
-
-def _release_freed_memory() -> None:
-    """Hand the heap memory freed since the meshing back to the system (glibc ``malloc_trim``;
-    nothing elsewhere).
-
-    BRepMesh's threads leave tens of MiB freed but held in their malloc arenas; the B-rep audit
-    after it then grew this process 16 MiB above its peak while meshing (448 against 432 MiB on
-    the sample). Trimmed first, the audit fits under that peak.
-    """
-    import ctypes
-
-    try:
-        trim = ctypes.CDLL(None).malloc_trim  # the C library this process runs on
-    except (OSError, AttributeError):  # not glibc: nothing to do
-        return
-    trim(0)
 
 
 @dataclass(frozen=True)
