@@ -59,11 +59,16 @@ class Patch:
         knots, k = (self.s_knots, self.s_degree) if which == "s" else (self.t_knots, self.t_degree)
         return nonzero_basis(knots, k, np.ravel(x), derivative)
 
-    def _combine(self, vs, fs, vt, ft) -> FloatArray:
-        """Points from the non-zero basis values and first indices in s and in t."""
-        rows = fs[:, None] + np.arange(vs.shape[1])
-        cols = ft[:, None] + np.arange(vt.shape[1])
-        poles = self.poles[rows[:, :, None], cols[:, None, :]]  # (m, ks + 1, kt + 1, 3)
+    def _poles_at(self, fs, ft) -> FloatArray:
+        """The poles (m, ks + 1, kt + 1, 3) weighted at each point, from the first indices of
+        its non-zero basis functions in s and in t."""
+        rows = fs[:, None] + np.arange(self.s_degree + 1)
+        cols = ft[:, None] + np.arange(self.t_degree + 1)
+        return self.poles[rows[:, :, None], cols[:, None, :]]
+
+    @staticmethod
+    def _combine(vs, vt, poles) -> FloatArray:
+        """Points (m, 3) from the non-zero basis values in s and in t and their poles."""
         return np.einsum("ma,mb,mabc->mc", vs, vt, poles)
 
     def points(self, s: FloatArray, t: FloatArray) -> FloatArray:
@@ -71,7 +76,7 @@ class Patch:
         s, t = np.asarray(s, float), np.asarray(t, float)
         vs, _, fs = self._basis("s", s)
         vt, _, ft = self._basis("t", t)
-        return self._combine(vs, fs, vt, ft).reshape(*s.shape, 3)
+        return self._combine(vs, vt, self._poles_at(fs, ft)).reshape(*s.shape, 3)
 
     def derivatives(
         self, s: FloatArray, t: FloatArray
@@ -80,11 +85,12 @@ class Patch:
         s, t = np.asarray(s, float), np.asarray(t, float)
         vs, ds, fs = self._basis("s", s, True)
         vt, dt, ft = self._basis("t", t, True)
+        poles = self._poles_at(fs, ft)
         shape = (*s.shape, 3)
         return (
-            self._combine(vs, fs, vt, ft).reshape(shape),
-            self._combine(ds, fs, vt, ft).reshape(shape),
-            self._combine(vs, fs, dt, ft).reshape(shape),
+            self._combine(vs, vt, poles).reshape(shape),
+            self._combine(ds, vt, poles).reshape(shape),
+            self._combine(vs, dt, poles).reshape(shape),
         )
 
     def grid(self, s: FloatArray, t: FloatArray) -> FloatArray:

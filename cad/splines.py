@@ -32,25 +32,27 @@ def nonzero_basis(
     knots = np.asarray(knots, float)
     x = np.maximum(np.minimum(np.asarray(x, float), knots[-k - 1]), knots[k])
     n = len(knots) - k - 1
-    span = np.minimum(np.maximum(np.searchsorted(knots, x, side="right") - 1, k), n - 1)
-    K = knots[span[:, None] + np.arange(-k + 1, k + 1)]  # K[:, j] = knots[span - k + 1 + j]
-    x1 = x[:, None]
-    rows = [np.ones((len(x), 1))]
+    span = k + np.searchsorted(knots[k + 1 : n], x, side="right")  # in k .. n - 1
+    # one row a knot and a column a point: the recursion's slices are contiguous blocks
+    K = knots[span + np.arange(-k + 1, k + 1)[:, None]]  # K[j] = knots[span - k + 1 + j]
+    rows = [np.ones((1, len(x)))]
     for p in range(1, k + 1):  # the p + 1 values of degree p from the p of degree p - 1
-        upper, lower = K[:, k : k + p], K[:, k - p : k]
+        upper, lower = K[k : k + p], K[k - p : k]
         temp = rows[-1] / (upper - lower)
-        cur = np.zeros((len(x), p + 1))
-        cur[:, :p] = (upper - x1) * temp
-        cur[:, 1:] += (x1 - lower) * temp
+        cur = np.zeros((p + 1, len(x)))
+        cur[:p] = (upper - x) * temp
+        cur[1:] += (x - lower) * temp
         rows.append(cur)
     slope = None
     if derivative:  # N'_j = k (N_{j-1, k-1} / d_{j-1} - N_{j, k-1} / d_j), d_j = K[j + k] - K[j]
-        d = K[:, k:] - K[:, :k]
+        d = K[k:] - K[:k]
         term = np.divide(k * rows[k - 1], d, out=np.zeros_like(d), where=d > 0)
-        slope = np.zeros((len(x), k + 1))
-        slope[:, 1:] = term
-        slope[:, :-1] -= term
-    return rows[k], slope, span - k
+        slope = np.zeros((k + 1, len(x)))
+        slope[1:] = term
+        slope[:-1] -= term
+        slope = np.ascontiguousarray(slope.T)
+    # returned a point a row, in memory too: einsum's sums over them keep their order and bits
+    return np.ascontiguousarray(rows[k].T), slope, span - k
 
 
 def basis(knots: FloatArray, k: int, x: FloatArray, derivative: int = 0) -> FloatArray:
