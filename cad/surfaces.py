@@ -69,9 +69,9 @@ def bspline_face(grid: np.ndarray):
     """
     n_u, n_v, _ = grid.shape
     arr = TColgp_Array2OfPnt(1, n_u, 1, n_v)
-    for i in range(n_u):
-        for j in range(n_v):
-            arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, grid[i, j])))
+    for i, row in enumerate(np.asarray(grid, float).tolist(), 1):
+        for j, point in enumerate(row, 1):
+            arr.SetValue(i, j, gp_Pnt(*point))
     fit = GeomAPI_PointsToBSplineSurface()
     fit.Interpolate(arr, Approx_IsoParametric)
     if not fit.IsDone():
