@@ -12,6 +12,7 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.polynomial.legendre import leggauss  # imported with OCP, not in the worm's build
 
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
@@ -155,7 +156,7 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
                 raise InternalError("the groove faces cannot be oriented consistently")
     if len(sign) != len(patches):
         raise InternalError("the groove faces do not form one connected surface")
-    x, w = np.polynomial.legendre.leggauss(4)
+    x, w = leggauss(4)
     volume = 0.0
     for j, p in enumerate(patches):
         s0, s1, t0, t1 = p.bounds

@@ -27,6 +27,10 @@ from dataclasses import dataclass, replace
 import contourpy
 import numpy as np
 
+# contourpy's first call imports numpy.ma (0.04-0.08 s): imported here, it loads with OCP while
+# the design child runs, not in each process that trims after the fork
+import numpy.ma  # noqa: F401
+
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
 from ..geometry.meridian import Meridian
