@@ -173,26 +173,44 @@ def trimmed_face(surface, ring) -> object:
     return _face(surface, edges)
 
 
-def _trim_each(patches: list[Patch], m: Meridian) -> list[tr.Trim]:
-    """The trim of each patch inside the blank of meridian ``m``."""
-    return [tr.trim(p, m, p.poles.shape[0], p.poles.shape[1]) for p in patches]
+def _trim_claimed(queue: fork.TaskQueue, patches: list[Patch], m: Meridian) -> dict[int, tr.Trim]:
+    """The trims inside the blank of meridian ``m`` of the patches this process claims from
+    ``queue``, by patch index (task k: the patches k, k + n, k + 2 n, .. of n tasks)."""
+    tasks = min(len(patches), fork.MAX_TASKS)
+    done = {}
+    while (k := queue.claim()) is not None:
+        for j in range(k, len(patches), tasks):
+            p = patches[j]
+            done[j] = tr.trim(p, m, p.poles.shape[0], p.poles.shape[1])
+    return done
 
 
-def _trims(patches: list[Patch], m: Meridian) -> list[tr.Trim]:
-    """:func:`_trim_each`, on two processes where the caller allows it
-    (:func:`~rollerworm.parallel.processes.processes_wanted`): a forked child trims every
-    second patch (numpy and contourpy only, no OCCT call), 40 % of the sample worm's time."""
-    if processes_wanted() < 2 or len(patches) < 4:
-        return _trim_each(patches, m)
-    with one_blas_thread():
-        child = fork.start(partial(_trim_each, patches[1::2], m))
-        try:
-            mine = _trim_each(patches[0::2], m)
-        finally:
-            theirs = child.join()
-    out = [*mine, *theirs]
-    out[0::2], out[1::2] = mine, theirs
-    return out
+def _oriented_trims(patches: list[Patch], m: Meridian) -> tuple[tuple[float, ...], list[tr.Trim]]:
+    """The patches' signs (:func:`~rollerworm.cad.patch.orient`) and their trims inside the
+    blank of meridian ``m``.
+
+    Where the caller allows two processes (:func:`~rollerworm.parallel.processes.processes_wanted`)
+    a forked child takes patches to trim from a shared queue (numpy and contourpy only, no OCCT
+    call) while this process orients them, then both take what is left. The trims are 40 % of
+    the sample worm's time; split by parity, this process's half took 0.16 s and the child's
+    0.24 s.
+    """
+    queue = fork.task_queue(min(len(patches), fork.MAX_TASKS))
+    try:
+        if processes_wanted() < 2 or len(patches) < 4:
+            signs, done = orient(patches), _trim_claimed(queue, patches, m)
+        else:
+            with one_blas_thread():
+                child = fork.start(partial(_trim_claimed, queue, patches, m))
+                try:
+                    signs = orient(patches)
+                    done = _trim_claimed(queue, patches, m)
+                finally:
+                    theirs = child.join()
+            done |= theirs
+    finally:
+        queue.close()
+    return signs, [done[j] for j in range(len(patches))]
 
 
 def section_solid(faces: list, m: Meridian, starts: int):
@@ -210,8 +228,7 @@ def section_solid(faces: list, m: Meridian, starts: int):
         InternalError: A face could not be trimmed or built, or sewing left free edges.
     """
     patches = [patch_of(f) for f in faces]
-    signs = orient(patches)
-    trims = _trims(patches, m)
+    signs, trims = _oriented_trims(patches, m)
     blank = _Blank(m)
     out = []
     runs: dict[int, list[ar.TrimCurve]] = {i: [] for i in range(len(m))}

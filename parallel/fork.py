@@ -150,14 +150,19 @@ class TaskQueue:
         os.close(self.read_fd)
 
 
+MAX_TASKS = 256
+"""The most tasks a :class:`TaskQueue` holds: one byte each."""
+
+
 def task_queue(n: int) -> TaskQueue:
-    """A :class:`TaskQueue` of ``n`` tasks (at most 256); fork after making it to share it.
+    """A :class:`TaskQueue` of ``n`` tasks (at most :data:`MAX_TASKS`); fork after making it to
+    share it.
 
     Raises:
-        ValueError: ``n`` is not in 0 .. 256.
+        ValueError: ``n`` is not in 0 .. MAX_TASKS.
     """
-    if not 0 <= n <= 256:
-        raise ValueError(f"a task queue holds 0 to 256 tasks, not {n}")
+    if not 0 <= n <= MAX_TASKS:
+        raise ValueError(f"a task queue holds 0 to {MAX_TASKS} tasks, not {n}")
     read_fd, write_fd = os.pipe()
     try:
         os.write(write_fd, bytes(range(n)))  # 256 bytes: within the pipe's buffer

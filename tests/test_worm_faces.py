@@ -32,6 +32,8 @@ from rollerworm.cad.patch import orient
 from rollerworm.geometry.errors import InternalError
 from rollerworm.geometry.groove import sample_groove
 from rollerworm.geometry.meridian import FaceKind, Meridian, chamfered_tube
+from rollerworm.parallel.blas import one_blas_thread
+from rollerworm.parallel.processes import PROCESSES_ENV
 
 ALL = ["paper-a75-z20", "left-hand", "split", "z1-2", "a110-z30-r9"]
 
@@ -102,6 +104,28 @@ def test_a_patch_whose_parameters_are_swapped_gets_the_opposite_sign():
     assert orient(flipped[::-1])[::-1] == tuple(
         -s if j in swapped else s for j, s in enumerate(signs)
     )
+
+
+def test_every_patch_is_trimmed_once_however_the_tasks_are_shared(monkeypatch):
+    # more patches than the queue has tasks: task k trims the patches k, k + n, ..
+    d, faces = _groove("paper-a75-z20")
+    patches = [wf.patch_of(f) for f in faces]
+    m = cad_worm._meridian(d, d.sections()[0][0])
+    monkeypatch.setenv(PROCESSES_ENV, "2")
+    signs, trims = wf._oriented_trims(patches, m)  # two processes, a task a patch
+    assert signs == orient(patches)
+    monkeypatch.setattr(wf.fork, "MAX_TASKS", 10)
+    queue = wf.fork.task_queue(10)
+    try:
+        with one_blas_thread():  # as the two processes trim: BLAS's threads move the last bit
+            done = wf._trim_claimed(queue, patches, m)  # this process alone
+    finally:
+        queue.close()
+    assert sorted(done) == list(range(len(patches)))
+    for j, cut in enumerate(trims):
+        assert (cut.whole, len(cut.rings)) == (done[j].whole, len(done[j].rings))
+        for ring, again in zip(cut.rings, done[j].rings, strict=True):
+            assert all(np.array_equal(a.st, b.st) for a, b in zip(ring, again, strict=True))
 
 
 def _flat_square_face(half: float):
