@@ -12,6 +12,7 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.polynomial.legendre import leggauss  # imported with OCP, not in the worm's build
 
 from ..geometry.arrays import FloatArray
 from ..geometry.errors import InternalError
@@ -59,11 +60,16 @@ class Patch:
         knots, k = (self.s_knots, self.s_degree) if which == "s" else (self.t_knots, self.t_degree)
         return nonzero_basis(knots, k, np.ravel(x), derivative)
 
-    def _combine(self, vs, fs, vt, ft) -> FloatArray:
-        """Points from the non-zero basis values and first indices in s and in t."""
-        rows = fs[:, None] + np.arange(vs.shape[1])
-        cols = ft[:, None] + np.arange(vt.shape[1])
-        poles = self.poles[rows[:, :, None], cols[:, None, :]]  # (m, ks + 1, kt + 1, 3)
+    def _poles_at(self, fs, ft) -> FloatArray:
+        """The poles (m, ks + 1, kt + 1, 3) weighted at each point, from the first indices of
+        its non-zero basis functions in s and in t."""
+        rows = fs[:, None] + np.arange(self.s_degree + 1)
+        cols = ft[:, None] + np.arange(self.t_degree + 1)
+        return self.poles[rows[:, :, None], cols[:, None, :]]
+
+    @staticmethod
+    def _combine(vs, vt, poles) -> FloatArray:
+        """Points (m, 3) from the non-zero basis values in s and in t and their poles."""
         return np.einsum("ma,mb,mabc->mc", vs, vt, poles)
 
     def points(self, s: FloatArray, t: FloatArray) -> FloatArray:
@@ -71,7 +77,7 @@ class Patch:
         s, t = np.asarray(s, float), np.asarray(t, float)
         vs, _, fs = self._basis("s", s)
         vt, _, ft = self._basis("t", t)
-        return self._combine(vs, fs, vt, ft).reshape(*s.shape, 3)
+        return self._combine(vs, vt, self._poles_at(fs, ft)).reshape(*s.shape, 3)
 
     def derivatives(
         self, s: FloatArray, t: FloatArray
@@ -80,11 +86,12 @@ class Patch:
         s, t = np.asarray(s, float), np.asarray(t, float)
         vs, ds, fs = self._basis("s", s, True)
         vt, dt, ft = self._basis("t", t, True)
+        poles = self._poles_at(fs, ft)
         shape = (*s.shape, 3)
         return (
-            self._combine(vs, fs, vt, ft).reshape(shape),
-            self._combine(ds, fs, vt, ft).reshape(shape),
-            self._combine(vs, fs, dt, ft).reshape(shape),
+            self._combine(vs, vt, poles).reshape(shape),
+            self._combine(ds, vt, poles).reshape(shape),
+            self._combine(vs, dt, poles).reshape(shape),
         )
 
     def grid(self, s: FloatArray, t: FloatArray) -> FloatArray:
@@ -96,17 +103,15 @@ class Patch:
         return np.tensordot(rows, bt, axes=([1], [1])).transpose(0, 2, 1)
 
 
-def _side_paths(p: Patch) -> dict[int, tuple[FloatArray, FloatArray]]:
-    """The four sides of the parameter rectangle, counter-clockwise, 3 parameters each:
-    0 ``s = s0``, 1 ``t = t1``, 2 ``s = s1``, 3 ``t = t0``."""
+def _side_paths(p: Patch) -> tuple[FloatArray, FloatArray]:
+    """The four sides of the parameter rectangle, counter-clockwise, 3 points each: their
+    parameters ``s`` and ``t`` (4, 3), the sides in the order ``t = t0``, ``s = s1``,
+    ``t = t1``, ``s = s0``."""
     s0, s1, t0, t1 = p.bounds
     f = np.array([0.0, 0.5, 1.0])
-    return {
-        3: (s0 + f * (s1 - s0), np.full(3, t0)),
-        2: (np.full(3, s1), t0 + f * (t1 - t0)),
-        1: (s1 - f * (s1 - s0), np.full(3, t1)),
-        0: (np.full(3, s0), t1 - f * (t1 - t0)),
-    }
+    s = np.stack([s0 + f * (s1 - s0), np.full(3, s1), s1 - f * (s1 - s0), np.full(3, s0)])
+    t = np.stack([np.full(3, t0), t0 + f * (t1 - t0), np.full(3, t1), t1 - f * (t1 - t0)])
+    return s, t
 
 
 def orient(patches: list[Patch]) -> tuple[float, ...]:
@@ -124,12 +129,11 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
     sides: dict[tuple[int, frozenset[int]], list[tuple[int, FloatArray]]] = {}
     ids = PointIds(1e-5)  # mm: the sides' points agree to round-off, distinct ones are far apart
     for j, p in enumerate(patches):
-        for ss, tt in _side_paths(p).values():
-            pts = p.points(ss, tt)
-            if np.linalg.norm(pts[0] - pts[2]) < 1e-9:
-                continue  # a collapsed side
-            key = (ids.id(pts[1]), frozenset((ids.id(pts[0]), ids.id(pts[2]))))
-            sides.setdefault(key, []).append((j, pts[0]))
+        pts = p.points(*_side_paths(p))  # (side, 3 points, 3)
+        pts = pts[~(np.linalg.norm(pts[:, 0] - pts[:, 2], axis=1) < 1e-9)]  # not collapsed
+        side_ids = np.reshape(ids.ids(pts[:, [1, 0, 2]].reshape(-1, 3)), (-1, 3))
+        for (middle, a, b), ends in zip(side_ids.tolist(), pts[:, 0]):
+            sides.setdefault((middle, frozenset((a, b))), []).append((j, ends))
     links: dict[int, list[tuple[int, float]]] = {j: [] for j in range(len(patches))}
     for found in sides.values():
         if len(found) == 1:
@@ -152,7 +156,7 @@ def orient(patches: list[Patch]) -> tuple[float, ...]:
                 raise InternalError("the groove faces cannot be oriented consistently")
     if len(sign) != len(patches):
         raise InternalError("the groove faces do not form one connected surface")
-    x, w = np.polynomial.legendre.leggauss(4)
+    x, w = leggauss(4)
     volume = 0.0
     for j, p in enumerate(patches):
         s0, s1, t0, t1 = p.bounds

@@ -80,6 +80,35 @@ def test_help_info_and_bad_input_exit_without_cad_packages(argv, code, tmp_path)
     assert result == {"code": code, "heavy": []}
 
 
+@pytest.mark.parametrize(
+    "argv", [["build", "--help"], ["build", SAMPLE, "--out", "/nonexistent-root-file/x"]]
+)
+def test_a_command_imports_its_own_module_and_no_other_command(argv):
+    from rollerworm.cli import _COMMANDS
+
+    commands = [f"rollerworm.cli.{name.replace('-', '_')}" for name in _COMMANDS]
+    code = (
+        "import contextlib, io, sys\n"
+        "from rollerworm.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()), contextlib.suppress(SystemExit):\n"
+        f"    main({argv!r})\n"
+        f"print(sorted(set(sys.modules) & set({commands!r})))\n"
+        "print('rollerworm.geometry.performance' in sys.modules)"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
+    # ``analyze`` (and with it ``geometry.performance``, 0.18 s) once loaded before every build
+    assert out.split("\n")[:2] == ["['rollerworm.cli.build']", "False"]
+
+
+def test_every_command_name_loads_its_own_module():
+    from rollerworm.cli import _COMMANDS, _command_module
+
+    for name in _COMMANDS:
+        assert _command_module(name).__name__ == f"rollerworm.cli.{name.replace('-', '_')}"
+
+
 @pytest.mark.parametrize("module", ["rollerworm.pipelines.build", "rollerworm.pipelines.check"])
 def test_the_pipelines_load_ocp_only_once_they_run(module):
     # ``build`` and ``check`` start their design rules in a child while this process loads
@@ -104,3 +133,27 @@ def test_every_public_name_loads_and_is_listed():
     for name in sorted(names):
         assert getattr(rollerworm, name) is not None, name
     assert rollerworm.plan_machining.__name__ == "plan"
+
+
+def test_the_console_script_keeps_freed_arrays_in_the_heap():
+    # three 8 MB arrays made and dropped 30 times under the console script (its main replaced):
+    # at glibc's own thresholds the heap's top is given back each time and faulted in again,
+    # 17,000-27,000 page faults in 20 rounds (measured); kept, only the first round faults
+    code = (
+        "import resource\n"
+        "import numpy as np\n"
+        "import rollerworm.cli as cli\n"
+        "def churn():\n"
+        "    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt\n"
+        "    for _ in range(30):\n"
+        "        arrays = [np.ones(1_000_000) for _ in range(3)]\n"
+        "        del arrays\n"
+        "    print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)\n"
+        "    return 0\n"
+        "cli.main = churn\n"
+        "cli.console()\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
+    assert int(out) < 10_000  # the first round's 24 MB: 5,900 pages of 4 KiB at most
