@@ -253,22 +253,15 @@ def _internal_error(exc: Exception) -> int:
 
 
 def console() -> None:
-    """The ``rollerworm`` console script: :func:`main` with the C allocator's thresholds fixed,
-    then leave without tearing down.
+    """The ``rollerworm`` console script: :func:`main`, then leave without tearing down.
 
-    Fixed (:func:`~rollerworm.parallel.allocator.steady_allocator`), glibc keeps the numpy
-    temporaries of more than 128 KiB in its heap rather than mapping and unmapping each afresh:
-    a ``build`` of the sample faulted 120,000 pages in rather than 210,000, its peak resident
-    set no larger. Every file is complete and closed when :func:`main` returns, so the process
-    runs the ``atexit`` handlers, flushes its streams and ends at once: freeing the B-rep and
-    mesh objects one by one at interpreter shutdown took 0.3 s after a ``build`` of the sample.
+    Every file is complete and closed when :func:`main` returns, so the process runs the
+    ``atexit`` handlers, flushes its streams and ends at once: freeing the B-rep and mesh
+    objects one by one at interpreter shutdown took 0.3 s after a ``build`` of the sample.
     """
     import atexit
     import os
 
-    from ..parallel.allocator import steady_allocator
-
-    steady_allocator()
     code = main()
     atexit._run_exitfuncs()
     sys.stdout.flush()

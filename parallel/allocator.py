@@ -6,9 +6,9 @@ malloc gave that memory back to the system after each free and took it again at 
 allocation: 2,700-3,100 page faults a sample against 2 in a plain process, and the sample took
 1.04-1.2x as long (``benchmarks/tolerance_time.py``). Fixing the thresholds (``mallopt``; the
 ``MALLOC_*_`` environment variables passed through the nanny did not change it) keeps it in the
-heap: 14-18 page faults a sample. The command line fixes them too (:func:`rollerworm.cli.console`):
-a ``build`` of the sample faulted 210,000 pages in, 120,000 so. Elsewhere (no glibc) this
-module does nothing.
+heap: 14-18 page faults a sample. ``rollerworm build`` fixes them too, until it meshes
+(:func:`rollerworm.pipelines.build.write_build`): the sample's build faulted 210,000 pages in,
+120,000 so. Elsewhere (no glibc) this module does nothing.
 """
 
 from __future__ import annotations

@@ -58,7 +58,7 @@ from ..geometry.params import DriveParams
 from ..geometry.rules import resolve
 from ..geometry.summary import describe
 from ..parallel import fork
-from ..parallel.allocator import loose_allocator, release_freed_memory
+from ..parallel.allocator import loose_allocator, release_freed_memory, steady_allocator
 from ..parallel.blas import one_blas_thread
 from .print_layout import on_plate
 
@@ -131,6 +131,11 @@ def write_build(
         if progress:
             progress(name)
 
+    # glibc keeps the numpy temporaries of the design rules, the grooves and the worm's faces
+    # in its heap instead of mapping each afresh (the child inherits it): a build of the sample
+    # faulted 120,000 pages in, not 210,000; loose again before the meshing (_write). Set for
+    # the build alone: the check kept 11 MiB more at its peak so (439 against 428 MiB)
+    steady_allocator()
     with one_blas_thread():
         # the design rules and the worm's grooves (numpy) on the other core, while OCP loads
         job = fork.start(partial(design_and_grooves, params))
@@ -194,8 +199,8 @@ def _write(
         tasks = _shared_tasks(out, model, phi1_deg, formats)
         queue = fork.task_queue(len(tasks))
         try:
-            # the console's steady thresholds (rollerworm.cli.console) kept the worm's freed
-            # temporaries in the heap, and would keep BRepMesh's threads' too: loose, the
+            # the steady thresholds (write_build) kept the worm's freed temporaries in the
+            # heap, and would keep BRepMesh's threads' too: loose, the
             # meshing peaks at 373-390 MiB, not 379-406 (glibc's own thresholds: 381-398; with
             # a trim threshold of 32 MiB 377-408, of 128 KiB 371-388 and 30,000 more faults)
             loose_allocator()

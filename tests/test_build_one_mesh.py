@@ -30,13 +30,14 @@ def counted_build(tmp_path_factory):
     from rollerworm.geometry.params import load_params
     from rollerworm.pipelines import build
 
-    meshings, worm_meshes, models = [], [], []
+    meshings, worm_meshes, models, allocator = [], [], [], []
     real_mesh, real_worm, real_write, real_tasks = (
         tessellation.BRepMesh_IncrementalMesh,
         audit.mesh_worm,
         build._write_meshes,
         build._shared_tasks,
     )
+    real_steady, real_loose = build.steady_allocator, build.loose_allocator
     shared: list = []
 
     def counting_mesh(shape, tolerance, *args):
@@ -53,7 +54,16 @@ def counted_build(tmp_path_factory):
 
     def recording_write(out, model, *args):
         models.append(model)
+        allocator.append("meshes")
         return real_write(out, model, *args)
+
+    def steady():
+        allocator.append("steady")
+        return real_steady()
+
+    def loose():
+        allocator.append("loose")
+        real_loose()
 
     out = tmp_path_factory.mktemp("one-mesh")
     with pytest.MonkeyPatch.context() as mp:
@@ -61,9 +71,13 @@ def counted_build(tmp_path_factory):
         mp.setattr(audit, "mesh_worm", recording_worm)
         mp.setattr(build, "_write_meshes", recording_write)
         mp.setattr(build, "_shared_tasks", recording_tasks)
+        mp.setattr(build, "steady_allocator", steady)
+        mp.setattr(build, "loose_allocator", loose)
         told = []
         report = build.write_build(load_params(SAMPLE), out, 5.0, 0.01, FORMATS, told.append)
     assert len(told) == len(set(told)) == len(build.build_steps(FORMATS))  # the progress bar
+    # freed memory kept in the heap for the design and the solids, handed back before meshing
+    assert allocator == ["steady", "loose", "meshes"]
     # the shared tasks (audit parts, worm.step, wheel figures and STEP) ran in either process:
     # how many here depends on the machine's load
     assert len(shared) >= 4

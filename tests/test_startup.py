@@ -133,27 +133,3 @@ def test_every_public_name_loads_and_is_listed():
     for name in sorted(names):
         assert getattr(rollerworm, name) is not None, name
     assert rollerworm.plan_machining.__name__ == "plan"
-
-
-def test_the_console_script_keeps_freed_arrays_in_the_heap():
-    # three 8 MB arrays made and dropped 30 times under the console script (its main replaced):
-    # at glibc's own thresholds the heap's top is given back each time and faulted in again,
-    # 17,000-27,000 page faults in 20 rounds (measured); kept, only the first round faults
-    code = (
-        "import resource\n"
-        "import numpy as np\n"
-        "import rollerworm.cli as cli\n"
-        "def churn():\n"
-        "    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt\n"
-        "    for _ in range(30):\n"
-        "        arrays = [np.ones(1_000_000) for _ in range(3)]\n"
-        "        del arrays\n"
-        "    print(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before)\n"
-        "    return 0\n"
-        "cli.main = churn\n"
-        "cli.console()\n"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True
-    ).stdout
-    assert int(out) < 10_000  # the first round's 24 MB: 5,900 pages of 4 KiB at most
