@@ -96,15 +96,18 @@ def test_the_worm_sewn_past_a_nearly_tangent_trim_curve_is_the_boolean_cut():
 
 
 @pytest.mark.proof
-def test_a_trim_curve_that_would_not_converge_gives_up_at_once_and_the_cut_is_made():
+def test_a_trim_curve_that_would_not_converge_gives_up_at_once_and_another_layout_sews():
     # the random run's case 511 took 14.7 GB in 900 s halving a trim curve's spacing; now the
-    # faces give up at trim.MAX_POINTS and the Boolean cut makes it, in seconds, audited
+    # faces give up at trim.MAX_POINTS, and the groove sampled with its columns elsewhere
+    # (continued 1.7 deg) is sewn, audited
     case_511 = {"centre_distance": 131.862, "worm_starts": 1, "roller_count": 28,
                 "roller_radius": 11.196, "throat_coefficient": 0.4748, "hand": "left",
                 "layout": "split"}  # fmt: skip
     design = resolve(params_from_mapping(case_511))
     worm = cad_worm.build_worm(design)
-    assert worm.construction.startswith("Boolean cut of the blank by the groove")
+    assert worm.construction.startswith(
+        "assembled from its faces (groove continued 1.7 deg, 25 columns); the two sections fused"
+    )
     assert "a trim curve of the worm does not converge to its faces within 4096 points" in (
         worm.construction
     )
