@@ -196,10 +196,10 @@ SAMPLINGS = (
 
 FACE_SAMPLINGS = 3
 """How many of :data:`SAMPLINGS` (the first) the assembly from the faces is tried with before
-the Boolean cut. Of the 1,000-design run's 7 designs whose faces failed with the first, the
-second and the third each sewed the same 6, and no sampling sewed the seventh (case 510: its
-trim curves cross at the same place, within 0.1 mm, in all 8 layouts), so more would only delay
-its cut (each try costs about a build of the faces)."""
+the Boolean cut. Of the 1,000-design run's 8 designs whose faces failed with the first, the
+second sewed 7 (the third, tried on 6 of them, sewed those too), and no sampling sewed the
+eighth (case 510: its trim curves cross at the same place, within 0.1 mm, in all 8 layouts),
+so more would only delay its cut (each try costs about a build of the faces)."""
 
 
 def build_worm(design: Design, grooves: tuple[Groove, ...] | None = None) -> WormSolid:
