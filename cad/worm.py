@@ -28,8 +28,10 @@ faces (:mod:`rollerworm.cad.worm_faces`), with the first :data:`FACE_SAMPLINGS` 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from itertools import pairwise
+from typing import Any
 
 from ..geometry import mounting
 from ..geometry.design import Design
@@ -236,21 +238,14 @@ def build_worm(design: Design, grooves: tuple[Groove, ...] | None = None) -> Wor
         raise ValueError(
             f"grooves holds {len(grooves)} grooves for {len(design.sections())} sections"
         )
-    default = SAMPLINGS[0]
-    ways = [
+    ways: list[tuple[str, Callable[..., Any]]] = [
         (
-            "assembled from its faces",
-            lambda i, z, off: _sewn_section(
-                design, z, off, default, grooves[i] if grooves else None
+            "assembled from its faces" + (f" ({sampling.describe()})" if k else ""),
+            lambda i, z, off, k=k, sampling=sampling: _sewn_section(
+                design, z, off, sampling, grooves[i] if grooves and not k else None
             ),
         )
-    ]
-    ways += [
-        (
-            f"assembled from its faces ({sampling.describe()})",
-            lambda i, z, off, sampling=sampling: _sewn_section(design, z, off, sampling),
-        )
-        for sampling in SAMPLINGS[1:FACE_SAMPLINGS]
+        for k, sampling in enumerate(SAMPLINGS[:FACE_SAMPLINGS])  # grooves: the first's
     ]
     ways += [
         (
