@@ -13,6 +13,8 @@ import tempfile
 import numpy as np
 from OCP.BRep import BRep_Tool
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
+from OCP.IMeshTools import IMeshTools_MeshAlgoType, IMeshTools_Parameters
+from OCP.Message import Message_ProgressRange
 from OCP.StlAPI import StlAPI_Writer
 from OCP.TopAbs import TopAbs_FACE, TopAbs_REVERSED
 from OCP.TopLoc import TopLoc_Location
@@ -25,6 +27,32 @@ from .surfaces import subshapes
 # rad. Coarser lets BRepMesh miss the linear deflection: at 0.5 a triangle of the sample worm
 # meshed at 0.005 mm lay 0.0106 mm off the B-rep; at 0.1 a large worm meshes 7x slower
 ANGULAR_DEFLECTION = 0.2
+
+MESH_ALGORITHM = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Delabella
+"""BRepMesh's triangulation of each face's parameter domain. OCCT's Delabella algorithm
+(since 7.6) meshed the sample's STEP worm at 5 um in 0.62-0.73 s where its default (Watson)
+took 1.0-1.2 s, with as many triangles (109,526 against 109,396), the same deviation from
+the faces and a closed mesh; the refinement to the deflections is BRepMesh's own either way."""
+
+
+def mesh_faces(shape, tolerance: float, angular: float, parallel: bool) -> None:
+    """Triangulate the faces of ``shape`` that have no triangulation at least this fine (BRepMesh
+    keeps the others).
+
+    Args:
+        shape: Any shape with faces.
+        tolerance: Linear deflection, mm (absolute).
+        angular: Angular deflection, rad.
+        parallel: Mesh the faces on OCCT's thread pool (``False`` in a forked child, see
+            :mod:`rollerworm.parallel.fork`).
+    """
+    params = IMeshTools_Parameters()
+    params.Deflection = tolerance
+    params.Angle = angular
+    params.Relative = False
+    params.InParallel = parallel
+    params.MeshAlgo = MESH_ALGORITHM
+    BRepMesh_IncrementalMesh(shape, params, Message_ProgressRange())
 
 
 def tessellate(
@@ -42,13 +70,12 @@ def tessellate(
         shape: Any shape with faces.
         tolerance: Linear deflection, mm.
         angular: Angular deflection, rad.
-        parallel: Mesh the faces on OCCT's thread pool (``False`` in a forked child, see
-            :mod:`rollerworm.parallel.fork`).
+        parallel: See :func:`mesh_faces`.
 
     Returns:
         (vertices (n, 3) float, triangles (m, 3) int) with outward winding.
     """
-    BRepMesh_IncrementalMesh(shape, tolerance, False, angular, parallel)
+    mesh_faces(shape, tolerance, angular, parallel)
     corners = _stl_corners(shape)
     if corners is not None:
         # as the exact path: a 1e-9 mm grid, so a node at 1e-14 and one at 1e-15 are one

@@ -413,6 +413,7 @@ def check(
     prefilter: bool = True,
     errors: Mapping[str, float] | AssemblyErrors | None = None,
     processes: int | None = None,
+    worker: FreshProcess | None = None,
 ) -> CheckResult:
     """Check a worm against the roller wheel of a design over one mesh cycle.
 
@@ -442,6 +443,9 @@ def check(
             ``None`` takes the environment variable ``ROLLERWORM_PROCESSES``, else 1 inside a
             dask worker and 2 elsewhere
             (:func:`rollerworm.parallel.processes.processes_wanted`). The result is the same.
+        worker: That second process, started already (:func:`start_worker`, e.g. before the
+            worm file was read, so its imports pass meanwhile); the check stops it when done.
+            ``None``: the check starts its own when it splits.
 
     Returns:
         The :class:`CheckResult`.
@@ -450,23 +454,31 @@ def check(
         DesignError: Invalid design, unreadable worm, no worm available.
         ArgumentError: An argument out of its range (:func:`.defaults.check_arguments`).
     """
-    two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes) == 2
-    design = as_design(params_or_design)
-    if two and steps >= PARALLEL_STEPS:
-        from ..parallel import fresh
-
-        worker = fresh.start()  # its imports pass while the worm is meshed here
-        try:
-            return _checked(
-                design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec,
-                progress, prefilter, errors, worker,
-            )  # fmt: skip
-        finally:
+    try:
+        two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
+        design = as_design(params_or_design)
+        if worker is None and splits(steps, two):
+            worker = start_worker()  # its imports pass while the worm is meshed here
+        return _checked(
+            design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec, progress,
+            prefilter, errors, worker if splits(steps, two) else None,
+        )  # fmt: skip
+    finally:
+        if worker is not None:
             worker.discard()  # a worker given no job (an error before it) is stopped
-    return _checked(
-        design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec, progress,
-        prefilter, errors, None,
-    )  # fmt: skip
+
+
+def splits(steps: int, processes: int) -> bool:
+    """Whether a check of ``steps`` steps on ``processes`` processes (1 or 2) runs half of
+    them in a second process."""
+    return processes == 2 and steps >= PARALLEL_STEPS
+
+
+def start_worker() -> FreshProcess:
+    """A second process for :func:`check`, importing what its steps need (0.4 s) at once."""
+    from ..parallel import fresh
+
+    return fresh.start(job_steps)
 
 
 def _checked(

@@ -275,16 +275,15 @@ def zoned_tessellation(
         The :class:`ZonedMesh` (the same as :func:`~rollerworm.cad.tessellation.tessellate`
         at ``deflection`` wherever the check looks).
     """
-    from OCP.BRepMesh import BRepMesh_IncrementalMesh
     from OCP.BRepTools import BRepTools
 
     from ..cad.surfaces import compound
-    from ..cad.tessellation import ANGULAR_DEFLECTION, tessellate
+    from ..cad.tessellation import ANGULAR_DEFLECTION, mesh_faces, tessellate
     from ..geometry.triangles import open_edge_count
 
     fine, coarse = split_faces(shape, zones)
     if coarse and zones.coarse > deflection:
-        BRepMesh_IncrementalMesh(compound(fine), deflection, False, ANGULAR_DEFLECTION, parallel)
+        mesh_faces(compound(fine), deflection, ANGULAR_DEFLECTION, parallel)
         kept = _triangulation_keys(fine)
         v, t = tessellate(shape, zones.coarse, zones.angular, parallel)
         # the coarse pass kept every fine face's triangulation, no coarse node is in reach and

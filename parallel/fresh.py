@@ -3,14 +3,15 @@
 A fork copies the parent's memory but not its threads, so a library whose thread pool was
 running in the parent is left in the child with locks no thread will release. manifold3d runs
 on TBB's pool: a CI run's forked child of the mesh-cycle check waited forever in manifold3d's
-bounding box. A fresh interpreter has pools of its own. It is started early (:func:`start`),
-so its imports (0.4 s) pass while the caller prepares the work, and is then sent the work: a
-picklable callable (a module-level function with its arguments, e.g. a ``functools.partial``),
-whose module the interpreter imports as it unpickles it. It runs with one BLAS thread and
-``ROLLERWORM_PROCESSES=1`` (it is the second of two processes).
+bounding box. A fresh interpreter has pools of its own. It is started early (:func:`start`)
+and sent at once the function its work will call, so the imports of that function's module
+(0.4 s for the check's) pass while the caller prepares the work, and is then sent the work: a
+picklable callable (a module-level function with its arguments, e.g. a ``functools.partial``).
+It runs with one BLAS thread and ``ROLLERWORM_PROCESSES=1`` (it is the second of two
+processes).
 
-Protocol: one pickle on stdin, the callable; one pickle on stdout, ``(True, result)`` or
-``(False, exception)``.
+Protocol: two pickles on stdin, the function to import (or ``None``) and the callable; one
+pickle on stdout, ``(True, result)`` or ``(False, exception)``.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from .processes import PROCESSES_ENV
 class FreshProcess:
     """A started interpreter: :meth:`run` sends it the work, :meth:`result` waits for it."""
 
-    def __init__(self) -> None:
+    def __init__(self, preload: Callable | None = None) -> None:
         env = {**os.environ, PROCESSES_ENV: "1", "OPENBLAS_NUM_THREADS": "1"}
         self._proc = subprocess.Popen(
             [sys.executable, "-c", "from rollerworm.parallel.fresh import main; main()"],
@@ -37,15 +38,21 @@ class FreshProcess:
             stdout=subprocess.PIPE,
             env=env,
         )
+        self._send(preload, close=False)
+
+    def _send(self, obj: object, close: bool) -> None:
+        assert self._proc.stdin is not None
+        try:
+            self._proc.stdin.write(pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL))
+            self._proc.stdin.flush()
+            if close:
+                self._proc.stdin.close()
+        except BrokenPipeError:  # it died at start-up: result() says how
+            pass
 
     def run(self, work: Callable[[], Any]) -> None:
         """Send the work (the process starts on it at once)."""
-        assert self._proc.stdin is not None
-        try:
-            self._proc.stdin.write(pickle.dumps(work, protocol=pickle.HIGHEST_PROTOCOL))
-            self._proc.stdin.close()
-        except BrokenPipeError:  # it died at start-up: result() says how
-            pass
+        self._send(work, close=True)
 
     def result(self) -> Any:
         """The work's result.
@@ -71,17 +78,24 @@ class FreshProcess:
         self._proc.wait()
 
 
-def start() -> FreshProcess:
-    """Start a fresh interpreter; give it its work with :meth:`FreshProcess.run`."""
-    return FreshProcess()
+def start(preload: Callable | None = None) -> FreshProcess:
+    """Start a fresh interpreter; give it its work with :meth:`FreshProcess.run`.
+
+    Args:
+        preload: A module-level function whose module it imports at once, before its work
+            arrives (the function the work will call).
+    """
+    return FreshProcess(preload)
 
 
 def main() -> None:
-    """The interpreter's entry point: the work from stdin, its result (or error) to stdout."""
-    data = sys.stdin.buffer.read()
-    if not data:  # stopped before it was given work
+    """The interpreter's entry point: the preloaded function's module imported, then the work
+    from stdin, its result (or error) to stdout."""
+    try:
+        pickle.load(sys.stdin.buffer)  # unpickling a function imports its module
+        work = pickle.load(sys.stdin.buffer)
+    except EOFError:  # stopped before it was given work
         return
-    work = pickle.loads(data)
     try:
         message = pickle.dumps((True, work()), protocol=pickle.HIGHEST_PROTOCOL)
     except BaseException as exc:  # noqa: BLE001 - every failure goes to the parent

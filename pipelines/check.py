@@ -83,11 +83,18 @@ def run_check(
         DesignError: The design or the worm file.
         ArgumentError: An argument out of its range.
     """
-    from ..checker.cycle import check
+    from ..checker.cycle import check, splits, start_worker
     from ..checker.defaults import check_arguments
 
-    check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
-    design, worm = design_and_worm(params, worm_file, tolerance, errors)
+    two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
+    # the check's second process imports its modules while the worm file is read here
+    worker = start_worker() if worm_file is not None and splits(steps, two) else None
+    try:
+        design, worm = design_and_worm(params, worm_file, tolerance, errors)
+    except BaseException:
+        if worker is not None:
+            worker.discard()
+        raise
     return check(
         design,
         worm=worm,
@@ -99,4 +106,5 @@ def run_check(
         prefilter=prefilter,
         errors=errors,
         processes=processes,
+        worker=worker,
     )

@@ -172,6 +172,10 @@ _NUMBER = re.compile(r"(?<![\w.])[-+]?\d+(?:\.(\d+))?(?:[eE]([-+]?\d+))?(?![\w.]
 # a full repr (--json) is compared at 10 significant digits: its 11th and 12th vary with the CPU
 # (the tca's JSON differed at 1e-11 relative between two machines of this workplace)
 _MAX_SIGNIFICANT = 10
+# ... and to _REPR_FLOOR absolute: a difference of two such values (a peak-to-peak) keeps their
+# absolute round-off only; the tca's angles, radians up to 2 pi, carry 2 pi eps = 1.4e-15 rad =
+# 3e-10 arcsec, and an AMD EPYC printed the 0.2778 arcsec peak-to-peak 3.8e-10 off another CPU's
+_REPR_FLOOR = 1e-9
 
 
 def command_line(example: Example) -> str:
@@ -246,7 +250,7 @@ def _unit(token: str) -> float:
     unit = 10.0 ** (exponent - decimals)
     digits = re.sub(r"\D", "", token.split("e")[0].split("E")[0]).lstrip("0")
     if len(digits) > _MAX_SIGNIFICANT and value > 0:
-        unit = 10.0 ** (math.floor(math.log10(value)) - _MAX_SIGNIFICANT + 1)
+        unit = max(10.0 ** (math.floor(math.log10(value)) - _MAX_SIGNIFICANT + 1), 2 * _REPR_FLOOR)
     return 0.5 * unit
 
 

@@ -32,7 +32,7 @@ def counted_build(tmp_path_factory):
 
     meshings, worm_meshes, models, allocator = [], [], [], []
     real_mesh, real_worm, real_write, real_tasks = (
-        tessellation.BRepMesh_IncrementalMesh,
+        tessellation.mesh_faces,
         audit.mesh_worm,
         build._write_meshes,
         build._shared_tasks,
@@ -67,7 +67,7 @@ def counted_build(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("one-mesh")
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(tessellation, "BRepMesh_IncrementalMesh", counting_mesh)
+        mp.setattr(tessellation, "mesh_faces", counting_mesh)
         mp.setattr(audit, "mesh_worm", recording_worm)
         mp.setattr(build, "_write_meshes", recording_write)
         mp.setattr(build, "_shared_tasks", recording_tasks)
@@ -135,7 +135,7 @@ def test_an_audit_given_a_mesh_checks_that_mesh_and_makes_none(monkeypatch):
 
     design, model = built("paper-a75-z20")
     mesh = audit.mesh_worm(model.worm_solid.shape, 0.02)
-    monkeypatch.setattr(tessellation, "BRepMesh_IncrementalMesh", None)  # no meshing now
+    monkeypatch.setattr(tessellation, "mesh_faces", None)  # no meshing now
     result = audit.audit_worm(design, model.worm_solid.shape, flank_points=20, mesh=mesh)
     assert result.passed, result.failures
     assert result.triangulation[0] is mesh.vertices and result.triangulation[1] is mesh.triangles

@@ -529,9 +529,12 @@ def test_interfering_worm_volumes_need_no_boolean_and_equal_the_booleans(
     ref = check(design, worm, steps=4, tolerance=TOL, phase_error_arcsec=phase, prefilter=False)
     assert fast.interference and fast.volume_mm3 > 1e-3
     assert fast.boolean_parts.sum() == 0 and fast.clipped_parts.sum() >= 4 * 3
+    # manifold3d's intersection (a ^ b) is itself good to ~2e-6 relative: on the sample's
+    # Delabella mesh it gave 0.09124341 mm^3 for a roller where the clipped triangles give
+    # 0.0912432537 and manifold3d's own b - (b - a) gives 0.0912432537 (to 1e-13 mm^3)
     for kind in ref.step_volume_mm3:
         assert np.allclose(
-            fast.step_volume_mm3[kind], ref.step_volume_mm3[kind], rtol=1e-9, atol=1e-12
+            fast.step_volume_mm3[kind], ref.step_volume_mm3[kind], rtol=1e-5, atol=1e-12
         )
     assert (fast.worst_volume.step, fast.worst_volume.roller) == (
         ref.worst_volume.step,
@@ -550,7 +553,7 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
 
     started = []
     start = fresh.start
-    monkeypatch.setattr(fresh, "start", lambda: started.append(1) or start())
+    monkeypatch.setattr(fresh, "start", lambda *a: started.append(1) or start(*a))
     split = check(design, worm, steps=steps, tolerance=TOL)
     assert started  # the second process computed its half (a fresh interpreter)
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", steps + 1)
@@ -572,6 +575,39 @@ def test_the_cycle_split_over_two_processes_equals_the_serial_cycle(mesh_for, mo
     assert split.worst_volume == serial.worst_volume and split.hint == serial.hint
 
 
+def test_a_worm_file_s_check_starts_its_second_process_before_reading_the_file(
+    worm_for, monkeypatch, tmp_path
+):
+    from rollerworm.checker import cycle, worm_mesh
+    from rollerworm.geometry.errors import DesignError
+    from rollerworm.parallel import fresh
+    from rollerworm.pipelines.check import run_check
+
+    params = load_params(SAMPLE)
+    step = worm_for(SAMPLE, "roller_radius=6.97")
+    monkeypatch.setattr(cycle, "PARALLEL_STEPS", 8)
+    events, workers = [], []
+    start, mesh = fresh.start, worm_mesh.worm_mesh
+
+    def started(*a):
+        events.append("worker")
+        workers.append(start(*a))
+        return workers[-1]
+
+    monkeypatch.setattr(fresh, "start", started)
+    monkeypatch.setattr(worm_mesh, "worm_mesh", lambda *a: events.append("read") or mesh(*a))
+    split = run_check(params, step, steps=8)
+    assert events == ["worker", "read"]  # one second process, its imports beside the read
+    serial = run_check(params, step, steps=8, processes=1)
+    assert events == ["worker", "read", "read"]
+    assert split.volume_mm3 > 0 and np.array_equal(split.upper_arcsec, serial.upper_arcsec)
+    assert split.step_volume_mm3["roller"].tolist() == serial.step_volume_mm3["roller"].tolist()
+    (tmp_path / "bad.step").write_text("not a STEP file")
+    with pytest.raises(DesignError):
+        run_check(params, tmp_path / "bad.step", steps=8)
+    assert len(workers) == 2 and all(w._proc.poll() is not None for w in workers)  # none left
+
+
 def test_the_second_process_is_switched_off_by_argument_and_environment(mesh_for, monkeypatch):
     from rollerworm.checker import cycle
     from rollerworm.parallel import fresh
@@ -581,7 +617,7 @@ def test_the_second_process_is_switched_off_by_argument_and_environment(mesh_for
     monkeypatch.setattr(cycle, "PARALLEL_STEPS", 8)
     forked = []  # the second processes started
     start = fresh.start
-    monkeypatch.setattr(fresh, "start", lambda: forked.append(1) or start())
+    monkeypatch.setattr(fresh, "start", lambda *a: forked.append(1) or start(*a))
     two = check(design, worm, steps=8, tolerance=TOL, processes=2)
     assert len(forked) == 1
     one = check(design, worm, steps=8, tolerance=TOL, processes=1)

@@ -101,3 +101,12 @@ def test_every_page_includes_only_examples_that_exist_and_every_example_is_shown
     ids = set(docs_examples.BY_ID)
     assert included <= ids, f"pages include unknown examples: {sorted(included - ids)}"
     assert ids <= included, f"examples no page shows: {sorted(ids - included)}"
+
+
+def test_a_full_repr_is_compared_at_ten_digits_and_its_round_off():
+    compare = docs_examples.compare
+    assert compare("12.929707120773877", "12.929707120759563") == []  # 1e-12 relative
+    assert compare("12.929707120773877", "12.929707130773877")  # the 10th digit
+    # a peak-to-peak: two CPUs' round-off (3.8e-10 absolute) passes, 2e-9 does not
+    assert compare("0.27783947654744434", "0.2778394761695937") == []
+    assert compare("0.27783947654744434", "0.27783947854744434")

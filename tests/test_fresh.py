@@ -39,3 +39,19 @@ def test_a_process_stopped_before_its_work_says_so():
     p.discard()
     with pytest.raises(RuntimeError, match="ended with status .* and no result"):
         p.result()
+
+
+def test_the_preloaded_function_s_module_is_imported_before_the_work_arrives():
+    import tomllib
+
+    imported = functools.partial(eval, "'tomllib' in __import__('sys').modules")
+    p = fresh.start()
+    p.run(imported)
+    assert p.result() is False  # a bare interpreter has not imported it
+    p = fresh.start(tomllib.loads)
+    p.run(imported)
+    assert p.result() is True
+    p = fresh.start(tomllib.loads)
+    p.discard()  # stopped with no work: it ends without one
+    with pytest.raises(RuntimeError, match="ended with status .* and no result"):
+        p.result()

@@ -77,3 +77,31 @@ def test_open_weld_falls_back_to_the_exact_nodes(monkeypatch):
     monkeypatch.setattr(tessellation, "_stl_corners", lambda s: None)  # writer wrote nothing
     v, t = tessellation.tessellate(shape, 0.02, 0.3)
     assert np.array_equal(v, exact[0]) and np.array_equal(t, exact[1])
+
+
+def test_triangles_lie_within_the_deflection_of_the_analytic_faces():
+    """Every node on a face of the holed cylinder and every triangle's centroid and edge
+    midpoint (where a chord sags most) within the linear deflection of it, measured against
+    the closed-form faces rather than OCCT's projection."""
+    shape, _ = _holed_cylinder()
+    deflection = 0.01
+    v, t = tessellation.tessellate(shape, deflection, 0.5)  # loose angle: the deflection rules
+
+    def off(p):
+        x, y, z = p.T
+        return np.min(
+            [
+                np.abs(np.hypot(x, y) - 10) + np.clip(-z, 0, None) + np.clip(z - 30, 0, None),
+                np.abs(np.abs(z - 15) - 15) + np.clip(np.hypot(x, y) - 10, 0, None),
+                np.abs(np.linalg.norm(p - [0, 0, 22], axis=1) - 4),
+                np.abs(np.hypot(y, z - 8) - 2),
+            ],
+            axis=0,
+        )
+
+    assert off(v).max() < 1e-5  # float32 nodes on the faces
+    corners = v[t]
+    midpoints = (corners + np.roll(corners, 1, axis=1)) / 2
+    sag = off(np.concatenate([corners.mean(1), midpoints.reshape(-1, 3)]))
+    assert sag.max() <= deflection * 1.001
+    assert sag.max() > deflection / 4  # the mesh is not finer than asked (it was refined to it)
