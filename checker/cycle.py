@@ -457,11 +457,12 @@ def check(
     try:
         two = check_arguments(steps, tolerance, max_backlash_arcsec, phase_error_arcsec, processes)
         design = as_design(params_or_design)
-        if worker is None and splits(steps, two):
+        split = splits(steps, two)
+        if worker is None and split:
             worker = start_worker()  # its imports pass while the worm is meshed here
         return _checked(
             design, worm, steps, tolerance, max_backlash_arcsec, phase_error_arcsec, progress,
-            prefilter, errors, worker if splits(steps, two) else None,
+            prefilter, errors, worker if split else None,
         )  # fmt: skip
     finally:
         if worker is not None:

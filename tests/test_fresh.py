@@ -52,6 +52,6 @@ def test_the_preloaded_function_s_module_is_imported_before_the_work_arrives():
     p.run(imported)
     assert p.result() is True
     p = fresh.start(tomllib.loads)
-    p.discard()  # stopped with no work: it ends without one
-    with pytest.raises(RuntimeError, match="ended with status .* and no result"):
+    p._proc.stdin.close()  # no work after the preload: it ends by itself, status 0, no result
+    with pytest.raises(RuntimeError, match="ended with status 0 and no result"):
         p.result()
