@@ -67,7 +67,7 @@ def main() -> int:
     trees = {"old": args.old_tree, "new": args.new_tree}
     timer = Path("/usr/bin/time")
     times: dict[str, list[float]] = {k: [] for k in codes}
-    floors: dict[str, list[float]] = {"import": [], "read": [], "mesh": [], "floor": []}
+    floors: dict[str, list[float]] = {}  # phase of floor_seconds -> its time in every run
     rss: dict[str, list[float]] = {k: [] for k in codes}
     with tempfile.TemporaryDirectory() as tmp:
         # run in tmp: from the repository, ``-m`` would import its rollerworm/ folder
@@ -127,7 +127,7 @@ def main() -> int:
                 ).stdout
                 phases = json.loads(out)
                 for key, value in phases.items():
-                    floors[key].append(value)
+                    floors.setdefault(key, []).append(value)
                 print(
                     f"run {k + 1} floor: {phases['floor']:.2f} s (import {phases['import']:.2f}, "
                     f"read {phases['read']:.2f}, mesh {phases['mesh']:.2f})",
